@@ -1,0 +1,130 @@
+//! CPU (f64) line backend: the reference path and the fallback.
+//!
+//! Lines of all realizations are independent within a coupling step, so they are stepped in
+//! parallel with rayon when the batch is large enough to pay for the fork-join (a few microseconds);
+//! a single OC3 realization (3 lines, 93 nodes) runs on one thread.
+
+use super::LineBackend;
+use crate::kinematics::UniformCurrent;
+use crate::line::kernel::{end_forces, step_line, EndForces, NonFinite, StepSpan};
+use crate::line::state::BatchState;
+use crate::line::MooringSystem;
+use crate::vec3::V3;
+use crate::Error;
+use rayon::prelude::*;
+
+/// Node-steps per coupling step above which lines are stepped in parallel (measured with
+/// `vfmoor bench`: below ~10 k node-steps the fork-join costs more than it saves).
+pub const PARALLEL_MIN_NODE_STEPS: usize = 10_000;
+
+pub struct CpuBackend {
+    sys: MooringSystem,
+    state: BatchState,
+    water: UniformCurrent,
+    h: f64,
+    substeps: usize,
+    forces: Vec<EndForces>,
+    /// Whether to use rayon (set from the batch size; tests may force it).
+    pub parallel: bool,
+}
+
+impl CpuBackend {
+    /// A backend starting from `state` with mooring step `h` and `substeps` per coupling step.
+    pub fn new(sys: MooringSystem, state: BatchState, water: UniformCurrent, h: f64, substeps: usize) -> CpuBackend {
+        let work = state.x.len() * substeps;
+        let mut b = CpuBackend {
+            forces: vec![EndForces::default(); state.realizations * sys.lines.len()],
+            sys,
+            state,
+            water,
+            h,
+            substeps,
+            parallel: work >= PARALLEL_MIN_NODE_STEPS && rayon::current_num_threads() > 1,
+        };
+        b.update_forces(0.0);
+        b
+    }
+
+    pub fn state(&self) -> &BatchState {
+        &self.state
+    }
+
+    fn update_forces(&mut self, t: f64) {
+        let n_lines = self.sys.lines.len();
+        for r in 0..self.state.realizations {
+            for (li, p) in self.sys.lines.iter().enumerate() {
+                let line = self.state.line(&self.sys, r, li);
+                self.forces[r * n_lines + li] = end_forces(p, &self.sys.seabed, &self.water, line, t, self.h);
+            }
+        }
+    }
+}
+
+impl LineBackend for CpuBackend {
+    fn description(&self) -> String {
+        let threads = if self.parallel { rayon::current_num_threads() } else { 1 };
+        format!("cpu f64, {threads} thread{}", if threads == 1 { "" } else { "s" })
+    }
+
+    fn system(&self) -> &MooringSystem {
+        &self.sys
+    }
+
+    fn realizations(&self) -> usize {
+        self.state.realizations
+    }
+
+    fn mooring_step(&self) -> (f64, usize) {
+        (self.h, self.substeps)
+    }
+
+    fn step(&mut self, t0: f64, fair_from: &[V3], fair_to: &[V3]) -> Result<(), Error> {
+        let n_lines = self.sys.lines.len();
+        assert_eq!(fair_from.len(), self.state.realizations * n_lines);
+        assert_eq!(fair_to.len(), fair_from.len());
+        let (sys, water, h, k) = (&self.sys, &self.water, self.h, self.substeps);
+        let run = |(idx, mut line): (usize, crate::line::state::LineMut<'_>)| -> Result<(), (usize, NonFinite)> {
+            let li = idx % n_lines;
+            let p = &sys.lines[li];
+            let span = StepSpan {
+                t0,
+                h,
+                substeps: k,
+                fair_from: fair_from[idx],
+                fair_to: fair_to[idx],
+                xi: p.xi,
+            };
+            step_line(p, &sys.seabed, water, &mut line, &span).map_err(|e| (idx, e))
+        };
+        let lines = self.state.lines_mut(sys);
+        let result = if self.parallel {
+            lines
+                .into_par_iter()
+                .enumerate()
+                .map(run)
+                .collect::<Result<Vec<()>, _>>()
+                .map(|_| ())
+        } else {
+            lines.into_iter().enumerate().try_for_each(run)
+        };
+        if let Err((idx, nf)) = result {
+            return Err(Error::NonFinite {
+                realization: idx / n_lines,
+                line: idx % n_lines + 1,
+                node: nf.node,
+                time: nf.time,
+            });
+        }
+        self.update_forces(t0 + k as f64 * h);
+        Ok(())
+    }
+
+    fn end_forces(&self) -> &[EndForces] {
+        &self.forces
+    }
+
+    fn positions(&self, realization: usize) -> Vec<V3> {
+        let n = self.sys.nodes_per_realization();
+        self.state.x[realization * n..(realization + 1) * n].to_vec()
+    }
+}

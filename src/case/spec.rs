@@ -1,0 +1,274 @@
+//! The case file as written (TOML, serde): every key with its unit and default. Unknown keys are
+//! rejected. The names are a contract with users' scripts; add keys, never rename them.
+
+use crate::physics::internal_force::StrainMeasure;
+use serde::{Deserialize, Deserializer, Serialize};
+
+/// A whole case file.
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct CaseFile {
+    pub simulation: SimulationSpec,
+    pub environment: EnvironmentSpec,
+    #[serde(default)]
+    pub seabed: SeabedSpec,
+    pub line_types: Vec<LineTypeSpec>,
+    pub lines: Vec<LineSpec>,
+    /// Prescribed motion of the platform reference point; absent = fixed.
+    #[serde(default)]
+    pub motion: Option<MotionSpec>,
+    #[serde(default)]
+    pub statics: StaticsSpec,
+}
+
+/// `[simulation]`.
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct SimulationSpec {
+    /// Simulated time [s]. Required.
+    pub duration: f64,
+    /// Coupling step [s]: fairlead positions are exchanged once per step. Default 0.01.
+    #[serde(default = "default_dt")]
+    pub dt: f64,
+    /// Mooring step [s], or "auto" (default): `AUTO_FRACTION` of the stable limit, dividing `dt`.
+    #[serde(default)]
+    pub mooring_dt: MooringDt,
+    /// Output interval [s], a multiple of `dt`. Default 0.1.
+    #[serde(default = "default_output_dt")]
+    pub output_dt: f64,
+    /// Strain accumulated by the incremental internal force: "engineering" (default, the linear
+    /// law of MoorDyn and MoorPy) or "logarithmic" (the paper's form).
+    #[serde(default)]
+    pub strain: StrainMeasure,
+}
+
+fn default_dt() -> f64 {
+    0.01
+}
+fn default_output_dt() -> f64 {
+    0.1
+}
+
+/// `mooring_dt`: a number [s] or "auto".
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub enum MooringDt {
+    #[default]
+    Auto,
+    Fixed(f64),
+}
+
+impl<'de> Deserialize<'de> for MooringDt {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl serde::de::Visitor<'_> for V {
+            type Value = MooringDt;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a time step in seconds or the string \"auto\"")
+            }
+            fn visit_str<E: serde::de::Error>(self, s: &str) -> Result<MooringDt, E> {
+                if s == "auto" {
+                    Ok(MooringDt::Auto)
+                } else {
+                    Err(E::invalid_value(serde::de::Unexpected::Str(s), &self))
+                }
+            }
+            fn visit_f64<E: serde::de::Error>(self, v: f64) -> Result<MooringDt, E> {
+                Ok(MooringDt::Fixed(v))
+            }
+            fn visit_i64<E: serde::de::Error>(self, v: i64) -> Result<MooringDt, E> {
+                Ok(MooringDt::Fixed(v as f64))
+            }
+            fn visit_u64<E: serde::de::Error>(self, v: u64) -> Result<MooringDt, E> {
+                Ok(MooringDt::Fixed(v as f64))
+            }
+        }
+        d.deserialize_any(V)
+    }
+}
+
+/// `[environment]`.
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct EnvironmentSpec {
+    /// Water depth [m]; the seabed is flat at z = -depth. Required.
+    pub depth: f64,
+    /// Water density [kg/m^3]. Default 1025.
+    #[serde(default = "default_rho")]
+    pub rho_water: f64,
+    /// Gravity [m/s^2]. Default 9.80665.
+    #[serde(default = "default_g")]
+    pub gravity: f64,
+    /// Uniform current [m/s], global frame. Default [0, 0, 0].
+    #[serde(default)]
+    pub current: [f64; 3],
+}
+
+fn default_rho() -> f64 {
+    1025.0
+}
+fn default_g() -> f64 {
+    9.80665
+}
+
+/// `[seabed]` (MoorDyn's kbot, cbot).
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct SeabedSpec {
+    /// Contact stiffness per unit area [Pa/m]. Default 3.0e6.
+    #[serde(default = "default_kb")]
+    pub stiffness: f64,
+    /// Contact damping per unit area [Pa s/m]. Default 3.0e5.
+    #[serde(default = "default_cb")]
+    pub damping: f64,
+    /// Coulomb friction coefficient [-]. Default 0 (off).
+    #[serde(default)]
+    pub friction: f64,
+    /// Speed scale of the smoothed friction sign tanh(v / v_c) [m/s]. Default 1e-3.
+    #[serde(default = "default_vc")]
+    pub friction_velocity: f64,
+}
+
+impl Default for SeabedSpec {
+    fn default() -> Self {
+        SeabedSpec {
+            stiffness: default_kb(),
+            damping: default_cb(),
+            friction: 0.0,
+            friction_velocity: default_vc(),
+        }
+    }
+}
+
+fn default_kb() -> f64 {
+    3.0e6
+}
+fn default_cb() -> f64 {
+    3.0e5
+}
+fn default_vc() -> f64 {
+    1e-3
+}
+
+/// `[[line_types]]`.
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct LineTypeSpec {
+    /// Name that `lines[].type` refers to. Required.
+    pub name: String,
+    /// Hydrodynamic (volume-equivalent) diameter [m]. Required.
+    pub diameter: f64,
+    /// Dry mass per unit length [kg/m]. Required.
+    pub mass_per_length: f64,
+    /// Axial stiffness EA [N]. Required.
+    pub ea: f64,
+    /// Axial strain-rate damping BA [N s]; negative = fraction of a segment's critical damping
+    /// (MoorDyn's convention). Default 0.
+    #[serde(default)]
+    pub axial_damping: f64,
+    /// VFIFE mass-proportional damping xi [1/s]. Default 0.
+    #[serde(default)]
+    pub internal_damping: f64,
+    /// Normal drag coefficient [-] on the diameter. Default 1.6.
+    #[serde(default = "default_cdn")]
+    pub cd_normal: f64,
+    /// Tangential drag coefficient [-] on the surface pi d. Default 0.1.
+    #[serde(default = "default_cdt")]
+    pub cd_tangential: f64,
+    /// Normal added-mass coefficient [-]. Default 1.0.
+    #[serde(default = "default_can")]
+    pub ca_normal: f64,
+    /// Tangential added-mass coefficient [-]. Default 0.
+    #[serde(default)]
+    pub ca_tangential: f64,
+}
+
+fn default_cdn() -> f64 {
+    1.6
+}
+fn default_cdt() -> f64 {
+    0.1
+}
+fn default_can() -> f64 {
+    1.0
+}
+
+/// `[[lines]]`.
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct LineSpec {
+    /// Name of a `[[line_types]]` entry. Required.
+    #[serde(rename = "type")]
+    pub line_type: String,
+    /// Anchor position, global [m]; on or above the seabed. Required.
+    pub anchor: [f64; 3],
+    /// Fairlead position in the platform's body frame about its reference point [m]. Required.
+    pub fairlead: [f64; 3],
+    /// Unstretched length [m]. Required.
+    pub length: f64,
+    /// Number of elements (at least 1). Default 20.
+    #[serde(default = "default_segments")]
+    pub segments: i64,
+}
+
+fn default_segments() -> i64 {
+    20
+}
+
+/// `[motion]`: prescribed motion of the platform reference point.
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct MotionSpec {
+    /// "sinusoid" or "table". Required.
+    pub kind: String,
+    /// Sinusoids per degree of freedom ([m] for surge, sway, heave; [deg] for roll, pitch, yaw).
+    pub surge: Option<SinusoidSpec>,
+    pub sway: Option<SinusoidSpec>,
+    pub heave: Option<SinusoidSpec>,
+    pub roll: Option<SinusoidSpec>,
+    pub pitch: Option<SinusoidSpec>,
+    pub yaw: Option<SinusoidSpec>,
+    /// CSV table for kind = "table": columns time,surge,sway,heave,roll,pitch,yaw [s, m, deg];
+    /// relative to the case file.
+    pub file: Option<String>,
+}
+
+/// One sinusoidal degree of freedom: `amplitude sin(2 pi t / period + phase)`.
+#[derive(Clone, Copy, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct SinusoidSpec {
+    /// Amplitude [m] or [deg]. Required.
+    pub amplitude: f64,
+    /// Period [s]. Required.
+    pub period: f64,
+    /// Phase [deg]. Default 0.
+    #[serde(default)]
+    pub phase: f64,
+}
+
+/// `[statics]`: dynamic relaxation.
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct StaticsSpec {
+    /// Stop when the largest node speed is below this [m/s]. Default 1e-5.
+    #[serde(default = "default_tol")]
+    pub tolerance: f64,
+    /// Pseudo-time limit [s]. Default 1000.
+    #[serde(default = "default_max_time")]
+    pub max_time: f64,
+}
+
+impl Default for StaticsSpec {
+    fn default() -> Self {
+        StaticsSpec {
+            tolerance: default_tol(),
+            max_time: default_max_time(),
+        }
+    }
+}
+
+fn default_tol() -> f64 {
+    1e-5
+}
+fn default_max_time() -> f64 {
+    1000.0
+}

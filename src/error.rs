@@ -1,0 +1,64 @@
+//! Errors at the library boundary. Every error a user can cause names the file, the key and a fix.
+
+use std::path::Path;
+
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// Bad input: a case file, a table it names, or a command-line override.
+    #[error("{file}: `{key}`: {problem}\n  fix: {fix}")]
+    Input {
+        file: String,
+        key: String,
+        problem: String,
+        fix: String,
+    },
+
+    /// The explicit scheme blew up.
+    #[error(
+        "the simulation became non-finite at t = {time:.4} s in realization {realization}, line {line}, node {node} \
+         (node 0 = anchor)\n  fix: reduce `simulation.mooring_dt` (or use \"auto\"), or check the line's inputs"
+    )]
+    NonFinite {
+        realization: usize,
+        line: usize,
+        node: usize,
+        time: f64,
+    },
+
+    /// Reading or writing a file failed.
+    #[error("{path}: {source}")]
+    Io {
+        path: String,
+        #[source]
+        source: std::io::Error,
+    },
+
+    /// The static solution could not be found.
+    #[error("statics: {0}")]
+    Statics(String),
+}
+
+impl Error {
+    pub fn input(
+        file: impl AsRef<Path>,
+        key: impl Into<String>,
+        problem: impl Into<String>,
+        fix: impl Into<String>,
+    ) -> Error {
+        Error::Input {
+            file: file.as_ref().display().to_string(),
+            key: key.into(),
+            problem: problem.into(),
+            fix: fix.into(),
+        }
+    }
+
+    pub fn io(path: impl AsRef<Path>, source: std::io::Error) -> Error {
+        Error::Io {
+            path: path.as_ref().display().to_string(),
+            source,
+        }
+    }
+}
+
+pub type Result<T> = std::result::Result<T, Error>;

@@ -1,0 +1,46 @@
+//! Water kinematics seen by the line nodes (method.md sections 1 and 5): velocity and acceleration of
+//! the water at a point. Still water and a uniform current now; waves implement the same trait.
+
+use crate::vec3::V3;
+
+/// Water velocity [m/s] and acceleration [m/s^2] at a point and time.
+pub trait WaterKinematics: Send + Sync {
+    /// False when the acceleration is zero everywhere, so kernels may skip the fluid-inertia term.
+    const ACCELERATES: bool;
+
+    /// Velocity and acceleration of the water at `x` [m] (global frame) at time `t` [s].
+    fn at(&self, x: V3, t: f64) -> (V3, V3);
+}
+
+/// Uniform, steady current (zero for still water).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct UniformCurrent {
+    /// Current velocity [m/s], global frame.
+    pub velocity: V3,
+}
+
+impl WaterKinematics for UniformCurrent {
+    const ACCELERATES: bool = false;
+
+    #[inline(always)]
+    fn at(&self, _x: V3, _t: f64) -> (V3, V3) {
+        (self.velocity, V3::ZERO)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn uniform_current_is_uniform_and_steady() {
+        let c = UniformCurrent {
+            velocity: V3::new(0.5, -0.2, 0.0),
+        };
+        let (u1, a1) = c.at(V3::new(10.0, 0.0, -100.0), 0.0);
+        let (u2, a2) = c.at(V3::new(-500.0, 3.0, -5.0), 123.0);
+        assert_eq!(u1, u2);
+        assert_eq!(u1, V3::new(0.5, -0.2, 0.0));
+        assert_eq!((a1, a2), (V3::ZERO, V3::ZERO));
+    }
+}

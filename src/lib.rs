@@ -1,0 +1,28 @@
+//! vfmoor: mooring-line dynamics of floating offshore wind turbines by the vector form intrinsic
+//! finite element (VFIFE) method.
+//!
+//! Where things live:
+//! - [`case`]: the TOML input, `--set` overrides and validation;
+//! - [`physics`]: one file per line-physics term (internal force, Morison, seabed, update), the CPU
+//!   twins of the WGSL kernels;
+//! - [`line`]: line parameters, batched state, the stepping kernel, catenary and stable step;
+//! - [`kinematics`]: water velocity and acceleration at the nodes;
+//! - [`motion`]: platform pose and prescribed motion;
+//! - [`backend`]: the line-solver interface and its CPU implementation;
+//! - [`statics`]: the static solution; [`run`]: the time loop; [`output`]: CSV, statistics, JSON;
+//! - [`bench`]: throughput measurement.
+
+pub mod backend;
+pub mod bench;
+pub mod case;
+pub mod error;
+pub mod kinematics;
+pub mod line;
+pub mod motion;
+pub mod output;
+pub mod physics;
+pub mod run;
+pub mod statics;
+pub mod vec3;
+
+pub use error::{Error, Result};

@@ -1,0 +1,189 @@
+//! The CPU stepping kernel of one line: all mooring substeps of one coupling step (method.md
+//! sections 1 and 3). It composes the per-term functions of [`crate::physics`] exactly as the GPU
+//! stepping kernel composes their WGSL twins.
+//!
+//! Per substep: a sweep over the nodes that evaluates each element once (carrying the lower
+//! element of the node in registers), assembles the node force F^n and the 3x3 added mass, and
+//! writes x^{n+1} over x^{n-1}, after which the two position buffers swap roles. Anchor fixed;
+//! the fairlead moves along the straight line between its positions at the start and the end of the
+//! coupling step, at the secant velocity.
+
+use super::state::{LineMut, LineRef};
+use super::LineParams;
+use crate::kinematics::WaterKinematics;
+use crate::physics::internal_force::{axial_damping, path_unit};
+use crate::physics::morison::{add_added_mass_share, drag_share, fluid_inertia_share};
+use crate::physics::seabed::{seabed_force, SeabedParams};
+use crate::physics::update::central_difference;
+use crate::vec3::{Sym3, V3};
+
+/// One coupling step of one line.
+#[derive(Clone, Copy, Debug)]
+pub struct StepSpan {
+    /// Time at the start of the coupling step [s].
+    pub t0: f64,
+    /// Mooring step h [s].
+    pub h: f64,
+    /// Number of mooring substeps k.
+    pub substeps: usize,
+    /// Fairlead position at the start of the coupling step [m].
+    pub fair_from: V3,
+    /// Fairlead position at the end of the coupling step [m].
+    pub fair_to: V3,
+    /// Mass-proportional damping xi [1/s] (the line's own, or dynamic relaxation's).
+    pub xi: f64,
+}
+
+/// The first node that became non-finite.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NonFinite {
+    pub node: usize,
+    /// Time at the end of the substep that produced it [s].
+    pub time: f64,
+}
+
+/// Axial force of an element along its unit vector.
+#[derive(Clone, Copy, Debug)]
+struct Elem {
+    /// Unit vector from the lower to the upper node.
+    e: V3,
+    /// Tension plus axial damping [N] (positive pulls the nodes together).
+    s: f64,
+}
+
+/// Evaluates element (a, b) at step n and advances its incremental state to this configuration.
+#[inline(always)]
+fn element(p: &LineParams, xa: V3, xb: V3, va: V3, vb: V3, sigma: &mut f64, length: &mut f64) -> Elem {
+    let d = xb - xa;
+    let l = d.norm();
+    let e = d / l;
+    let tension = path_unit(sigma, length, l, p.l0, p.e_mod, p.area, p.strain);
+    Elem {
+        e,
+        s: tension + axial_damping(p.ba, e, va, vb, p.l0),
+    }
+}
+
+/// One element's share of the non-axial loads on one of its nodes: half its wet weight (Eq. 58),
+/// drag on the relative velocity, fluid inertia, and half its added mass.
+#[inline(always)]
+fn hydro_weight_share<W: WaterKinematics>(
+    p: &LineParams,
+    el: &Elem,
+    v_rel: V3,
+    a_water: V3,
+    force: &mut V3,
+    added: &mut Sym3,
+) {
+    *force += drag_share(v_rel, el.e, &p.morison);
+    if W::ACCELERATES {
+        *force += fluid_inertia_share(a_water, el.e, &p.morison);
+    }
+    force.z -= 0.5 * p.wet_weight * p.l0;
+    *added = add_added_mass_share(*added, el.e, &p.morison);
+}
+
+/// Advances one line over one coupling step (`span.substeps` mooring steps).
+pub fn step_line<W: WaterKinematics>(
+    p: &LineParams,
+    seabed: &SeabedParams,
+    water: &W,
+    line: &mut LineMut<'_>,
+    span: &StepSpan,
+) -> Result<(), NonFinite> {
+    let n = p.segments;
+    let (mut x, mut xp) = (&mut *line.x, &mut *line.x_prev);
+    let (sigma, length) = (&mut *line.sigma, &mut *line.length);
+    assert!(x.len() == n + 1 && xp.len() == n + 1 && sigma.len() == n && length.len() == n);
+    let h = span.h;
+    let inv_h = 1.0 / h;
+    let mass = p.node_mass;
+    let area = 2.0 * p.contact_area_share;
+    let mut bad: Option<NonFinite> = None;
+    for m in 0..span.substeps {
+        let t = span.t0 + m as f64 * h;
+        let fair_new = span.fair_from.lerp(span.fair_to, (m + 1) as f64 / span.substeps as f64);
+        // Velocities are lagged, (x^n - x^{n-1}) / h: the explicit scheme has no x^{n+1} yet.
+        let mut v_lo = (x[0] - xp[0]) * inv_h;
+        let mut v_j = (x[1] - xp[1]) * inv_h;
+        let mut lo = element(p, x[0], x[1], v_lo, v_j, &mut sigma[0], &mut length[0]);
+        for j in 1..n {
+            let xj = x[j];
+            let v_hi = (x[j + 1] - xp[j + 1]) * inv_h;
+            let hi = element(p, xj, x[j + 1], v_j, v_hi, &mut sigma[j], &mut length[j]);
+            let (u, a_w) = water.at(xj, t);
+            let v_rel = u - v_j;
+            let mut f = hi.e * hi.s - lo.e * lo.s;
+            let mut added = Sym3::default();
+            hydro_weight_share::<W>(p, &lo, v_rel, a_w, &mut f, &mut added);
+            hydro_weight_share::<W>(p, &hi, v_rel, a_w, &mut f, &mut added);
+            f += seabed_force(xj, v_j, area, seabed);
+            let x_new = central_difference(xj, xp[j], f, mass, added, span.xi, h);
+            if bad.is_none() && !x_new.is_finite() {
+                bad = Some(NonFinite { node: j, time: t + h });
+            }
+            xp[j] = x_new;
+            lo = hi;
+            v_lo = v_j;
+            v_j = v_hi;
+        }
+        let _ = v_lo;
+        xp[0] = x[0];
+        xp[n] = fair_new;
+        std::mem::swap(&mut x, &mut xp);
+        if let Some(b) = bad {
+            return Err(b);
+        }
+    }
+    if span.substeps % 2 == 1 {
+        // After an odd number of swaps the newest positions sit in the x_prev buffer.
+        line.x.swap_with_slice(line.x_prev);
+    }
+    Ok(())
+}
+
+/// Net forces of a line at its ends, at the current state (step n, lagged velocity).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct EndForces {
+    /// Net non-inertial force on the fairlead node = the line's pull on the platform [N], global
+    /// (top element tension and axial damping plus the node's share of wet weight, drag, fluid
+    /// inertia and seabed force; MoorDyn's FairTen vector).
+    pub fairlead: V3,
+    /// Axial force of the bottom element (tension plus axial damping) [N]: AnchTen.
+    pub anchor_tension: f64,
+    /// Force of the line on the anchor [N], global.
+    pub anchor: V3,
+    /// Tension of the top element alone [N].
+    pub top_tension: f64,
+}
+
+/// End forces of a line at time `t` with mooring step `h` (for the lagged velocity).
+pub fn end_forces<W: WaterKinematics>(
+    p: &LineParams,
+    seabed: &SeabedParams,
+    water: &W,
+    line: LineRef<'_>,
+    t: f64,
+    h: f64,
+) -> EndForces {
+    let n = p.segments;
+    let x = line.x;
+    let v = |j: usize| (x[j] - line.x_prev[j]) / h;
+    // Copies: evaluating the forces must not advance the incremental state.
+    let (mut s_top, mut l_top) = (line.sigma[n - 1], line.length[n - 1]);
+    let top = element(p, x[n - 1], x[n], v(n - 1), v(n), &mut s_top, &mut l_top);
+    let top_tension = s_top.max(0.0) * p.area * if l_top > p.l0 { 1.0 } else { 0.0 };
+    let (u, a_w) = water.at(x[n], t);
+    let mut f = -(top.e * top.s);
+    let mut added = Sym3::default();
+    hydro_weight_share::<W>(p, &top, u - v(n), a_w, &mut f, &mut added);
+    f += seabed_force(x[n], v(n), p.contact_area_share, seabed);
+    let (mut s_bot, mut l_bot) = (line.sigma[0], line.length[0]);
+    let bot = element(p, x[0], x[1], v(0), v(1), &mut s_bot, &mut l_bot);
+    EndForces {
+        fairlead: f,
+        anchor_tension: bot.s.abs(),
+        anchor: bot.e * bot.s,
+        top_tension,
+    }
+}

@@ -1,0 +1,156 @@
+//! Stable mooring step of the explicit scheme (method.md section 1, "Stable time step").
+//!
+//! Undamped, the central difference is bounded by the highest axial mode, `h < 2 / w_max` with
+//! `w_max = 2 c / l0`, `c = sqrt(EA / m)`. A lagged-velocity damper of ratio z on a mode of
+//! frequency w lowers that to `h < 2 (sqrt(1 + z^2) - z) / w`. Two such modes matter: the highest
+//! axial mode under BA, and a node bouncing on the seabed spring kbot under cbot.
+
+use super::LineParams;
+use crate::physics::seabed::SeabedParams;
+use std::fmt;
+
+/// The term that sets a bound.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StepLimit {
+    /// Axial wave crossing one element (no damping).
+    AxialWave,
+    /// Highest axial mode with the lagged axial (BA) damping.
+    AxialDamping,
+    /// A node on the seabed: contact stiffness with the lagged contact damping.
+    SeabedContact,
+}
+
+impl fmt::Display for StepLimit {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            StepLimit::AxialWave => "axial wave",
+            StepLimit::AxialDamping => "axial wave with axial damping (BA)",
+            StepLimit::SeabedContact => "seabed contact stiffness and damping (kbot, cbot)",
+        })
+    }
+}
+
+/// Bounds of one line [s].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StableStep {
+    pub axial_wave: f64,
+    pub axial_damping: f64,
+    pub seabed_contact: f64,
+}
+
+impl StableStep {
+    /// The smallest bound and the term that sets it.
+    pub fn limit(&self) -> (f64, StepLimit) {
+        let mut best = (self.axial_wave, StepLimit::AxialWave);
+        if self.axial_damping < best.0 {
+            best = (self.axial_damping, StepLimit::AxialDamping);
+        }
+        if self.seabed_contact < best.0 {
+            best = (self.seabed_contact, StepLimit::SeabedContact);
+        }
+        best
+    }
+}
+
+/// `2 (sqrt(1 + z^2) - z) / w`: the lagged-damping bound; infinite for w = 0.
+fn damped_bound(w: f64, z: f64) -> f64 {
+    if w <= 0.0 {
+        f64::INFINITY
+    } else {
+        2.0 * ((1.0 + z * z).sqrt() - z) / w
+    }
+}
+
+/// Safety factor that `mooring_dt = "auto"` applies to the smallest bound. The bounds are linear
+/// estimates: OC3 was measured stable at 6.0 ms and unstable at 6.2 ms against a 6.1 ms bound.
+pub const AUTO_FRACTION: f64 = 0.8;
+
+/// The bounds of one line.
+pub fn stable_step(p: &LineParams, seabed: &SeabedParams) -> StableStep {
+    // Tangential (axial) inertia: the line mass plus its tangential added mass.
+    let m_axial = p.node_mass + 2.0 * p.morison.added_tangential;
+    let k_axial = p.ea / p.l0;
+    let w_max = 2.0 * (k_axial / m_axial).sqrt();
+    // Modal damping ratio of the highest axial mode under BA: z = BA / (l0 sqrt(EA m)).
+    let z_ba = p.ba / (p.l0 * (p.ea * m_axial / p.l0).sqrt());
+    // A node on the seabed: vertical (normal) inertia with normal added mass.
+    let m_normal = p.node_mass + 2.0 * p.morison.added_normal;
+    let area = 2.0 * p.contact_area_share;
+    let w_sb = (seabed.stiffness * area / m_normal).sqrt();
+    let z_sb = if w_sb > 0.0 {
+        seabed.damping * area / (2.0 * m_normal * w_sb)
+    } else {
+        0.0
+    };
+    StableStep {
+        axial_wave: damped_bound(w_max, 0.0),
+        axial_damping: damped_bound(w_max, z_ba),
+        seabed_contact: damped_bound(w_sb, z_sb),
+    }
+}
+
+/// Number of substeps k so that `dt / k` is at most `AUTO_FRACTION * limit`.
+pub fn auto_substeps(dt: f64, limit: f64) -> usize {
+    let k = (dt / (AUTO_FRACTION * limit) - 1e-9).ceil();
+    (k.max(1.0)) as usize
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::line::{Environment, LineInput};
+    use crate::physics::internal_force::StrainMeasure;
+    use crate::vec3::V3;
+
+    fn oc3() -> (LineParams, SeabedParams) {
+        let env = Environment {
+            depth: 320.0,
+            rho_water: 1025.0,
+            gravity: 9.80665,
+            current: V3::ZERO,
+        };
+        let inp = LineInput {
+            type_name: "main".into(),
+            diameter: 0.09,
+            mass_per_length: 77.7066,
+            ea: 384.243e6,
+            axial_damping: -0.8,
+            internal_damping: 0.0,
+            cd_normal: 1.6,
+            cd_tangential: 0.1,
+            ca_normal: 1.0,
+            ca_tangential: 0.0,
+            anchor: V3::new(853.87, 0.0, -320.0),
+            fairlead_body: V3::new(5.2, 0.0, -70.0),
+            length: 902.2,
+            segments: 30,
+            strain: StrainMeasure::Engineering,
+        };
+        let sb = SeabedParams {
+            z: -320.0,
+            stiffness: 3e6,
+            damping: 3e5,
+            friction: 0.0,
+            friction_velocity: 1e-3,
+        };
+        (LineParams::new(&inp, &env), sb)
+    }
+
+    #[test]
+    fn oc3_bounds_match_method_note() {
+        // method.md section 1: l0 / c = 13.5 ms, BA -0.8 gives 6.5 ms, cbot gives 6.1 ms.
+        let (p, sb) = oc3();
+        let s = stable_step(&p, &sb);
+        assert!((s.axial_wave - 13.52e-3).abs() < 0.05e-3, "{s:?}");
+        assert!((s.axial_damping - 6.50e-3).abs() < 0.05e-3, "{s:?}");
+        assert!((s.seabed_contact - 6.1e-3).abs() < 0.05e-3, "{s:?}");
+        assert_eq!(s.limit().1, StepLimit::SeabedContact);
+    }
+
+    #[test]
+    fn auto_substeps_divide_the_coupling_step() {
+        assert_eq!(auto_substeps(0.01, 6.1e-3), 3); // 3.33 ms <= 4.88 ms
+        assert_eq!(auto_substeps(0.001, 6.1e-3), 1);
+        assert_eq!(auto_substeps(0.0098, 6.125e-3), 2);
+    }
+}

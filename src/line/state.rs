@@ -1,0 +1,125 @@
+//! Flat batched state of all lines of all realizations.
+
+use super::MooringSystem;
+use crate::physics::internal_force::stress_total;
+use crate::vec3::V3;
+
+/// Node positions at steps n and n-1 and the incremental element state, for `realizations`
+/// copies of a [`MooringSystem`]. Velocities are not stored: the central-difference scheme uses the
+/// lagged velocity `(x^n - x^{n-1}) / h` (method.md section 1).
+#[derive(Clone, Debug)]
+pub struct BatchState {
+    pub realizations: usize,
+    /// Positions x^n [m], realization-major, then line, then node.
+    pub x: Vec<V3>,
+    /// Positions x^{n-1} [m], same layout.
+    pub x_prev: Vec<V3>,
+    /// Element stress sigma [Pa] at the last path unit, realization-major, then line, then element.
+    pub sigma: Vec<f64>,
+    /// Element length [m] at the last path unit, same layout.
+    pub length: Vec<f64>,
+}
+
+/// Mutable view of one line's part of a [`BatchState`].
+pub struct LineMut<'a> {
+    pub x: &'a mut [V3],
+    pub x_prev: &'a mut [V3],
+    pub sigma: &'a mut [f64],
+    pub length: &'a mut [f64],
+}
+
+/// Shared view of one line's part of a [`BatchState`].
+#[derive(Clone, Copy)]
+pub struct LineRef<'a> {
+    pub x: &'a [V3],
+    pub x_prev: &'a [V3],
+    pub sigma: &'a [f64],
+    pub length: &'a [f64],
+}
+
+impl BatchState {
+    /// A batch at rest in the given node positions (one realization's worth, repeated).
+    pub fn at_rest(sys: &MooringSystem, positions: &[V3], realizations: usize) -> BatchState {
+        assert_eq!(positions.len(), sys.nodes_per_realization());
+        let x: Vec<V3> = (0..realizations).flat_map(|_| positions.iter().copied()).collect();
+        let mut st = BatchState {
+            realizations,
+            x_prev: x.clone(),
+            x,
+            sigma: vec![0.0; realizations * sys.elems_per_realization()],
+            length: vec![0.0; realizations * sys.elems_per_realization()],
+        };
+        st.rebuild_element_state(sys);
+        st
+    }
+
+    /// Sets every element's incremental state from the current positions (total form).
+    pub fn rebuild_element_state(&mut self, sys: &MooringSystem) {
+        for r in 0..self.realizations {
+            for (li, p) in sys.lines.iter().enumerate() {
+                let n0 = r * sys.nodes_per_realization() + sys.node_offset[li];
+                let e0 = r * sys.elems_per_realization() + sys.elem_offset[li];
+                for i in 0..p.segments {
+                    let l = (self.x[n0 + i + 1] - self.x[n0 + i]).norm();
+                    self.length[e0 + i] = l;
+                    self.sigma[e0 + i] = stress_total(l, p.l0, p.e_mod, p.strain);
+                }
+            }
+        }
+    }
+
+    fn ranges(sys: &MooringSystem, r: usize, line: usize) -> (std::ops::Range<usize>, std::ops::Range<usize>) {
+        let n0 = r * sys.nodes_per_realization() + sys.node_offset[line];
+        let e0 = r * sys.elems_per_realization() + sys.elem_offset[line];
+        let p = &sys.lines[line];
+        (n0..n0 + p.nodes(), e0..e0 + p.segments)
+    }
+
+    /// One line of one realization, read-only.
+    pub fn line(&self, sys: &MooringSystem, r: usize, line: usize) -> LineRef<'_> {
+        let (n, e) = Self::ranges(sys, r, line);
+        LineRef {
+            x: &self.x[n.clone()],
+            x_prev: &self.x_prev[n],
+            sigma: &self.sigma[e.clone()],
+            length: &self.length[e],
+        }
+    }
+
+    /// One line of one realization, mutable.
+    pub fn line_mut(&mut self, sys: &MooringSystem, r: usize, line: usize) -> LineMut<'_> {
+        let (n, e) = Self::ranges(sys, r, line);
+        LineMut {
+            x: &mut self.x[n.clone()],
+            x_prev: &mut self.x_prev[n],
+            sigma: &mut self.sigma[e.clone()],
+            length: &mut self.length[e],
+        }
+    }
+
+    /// All lines of every realization as disjoint mutable views (realization-major, then line).
+    pub fn lines_mut<'a>(&'a mut self, sys: &MooringSystem) -> Vec<LineMut<'a>> {
+        let mut out = Vec::with_capacity(self.realizations * sys.lines.len());
+        let (mut x, mut xp) = (&mut self.x[..], &mut self.x_prev[..]);
+        let (mut sg, mut ln) = (&mut self.sigma[..], &mut self.length[..]);
+        for _ in 0..self.realizations {
+            for p in &sys.lines {
+                let (a, b) = std::mem::take(&mut x).split_at_mut(p.nodes());
+                x = b;
+                let (c, d) = std::mem::take(&mut xp).split_at_mut(p.nodes());
+                xp = d;
+                let (e, f) = std::mem::take(&mut sg).split_at_mut(p.segments);
+                sg = f;
+                let (g, h) = std::mem::take(&mut ln).split_at_mut(p.segments);
+                ln = h;
+                out.push(LineMut {
+                    x: a,
+                    x_prev: c,
+                    sigma: e,
+                    length: g,
+                });
+            }
+        }
+        out
+    }
+}

@@ -1,0 +1,35 @@
+//! Line physics, one term per file, each the CPU (f64) twin of a future WGSL kernel of the same name
+//! in `shaders/` (method.md section 1). The terms are pure functions of the node and element state so
+//! that the stepping kernel ([`crate::line::kernel`]), the statics and the tests share one definition.
+
+pub mod internal_force;
+pub mod morison;
+pub mod seabed;
+pub mod update;
+
+/// Wet weight per unit length (Eq. 58): `(rho_l - rho_w) g A = (m_l - rho_w A) g` [N/m].
+///
+/// Positive for a line that sinks. OC3: 77.7066 kg/m, d = 0.09 m, rho_w = 1025, g = 9.80665 gives
+/// 698.094 N/m.
+pub fn wet_weight_per_length(mass_per_length: f64, diameter: f64, rho_water: f64, gravity: f64) -> f64 {
+    let area = std::f64::consts::PI * diameter * diameter / 4.0;
+    (mass_per_length - rho_water * area) * gravity
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn oc3_wet_weight() {
+        // method.md section 1 and section 4: 698.094 N/m (published, 6 significant digits).
+        let w = wet_weight_per_length(77.7066, 0.09, 1025.0, 9.80665);
+        assert!((w - 698.094).abs() < 5e-4, "w = {w}");
+    }
+
+    #[test]
+    fn wet_weight_in_vacuum_is_dry_weight() {
+        let w = wet_weight_per_length(10.0, 0.1, 0.0, 9.81);
+        assert!((w - 98.1).abs() < 1e-12);
+    }
+}

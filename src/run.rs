@@ -1,0 +1,177 @@
+//! The prescribed-motion time loop (method.md section 3 with the platform motion given): statics at
+//! the initial pose, then per coupling step the fairlead positions at t_n and t_{n+1} go to the
+//! line backend, which runs the k mooring substeps; outputs stream to disk as they are made.
+
+use crate::backend::cpu::CpuBackend;
+use crate::backend::LineBackend;
+use crate::case::Case;
+use crate::line::state::BatchState;
+use crate::motion::Pose;
+use crate::output::{channel_names, write_atomic, SeriesWriter};
+use crate::statics::{self, Statics};
+use crate::vec3::V3;
+use crate::Error;
+use serde_json::json;
+use std::io::IsTerminal;
+use std::path::PathBuf;
+use std::time::Instant;
+
+/// Options of `vfmoor run`.
+#[derive(Clone, Debug)]
+pub struct RunOptions {
+    /// Output folder (created).
+    pub out_dir: PathBuf,
+    /// Start of the steady statistics window [s].
+    pub stats_from: f64,
+    /// Show progress on stderr (only when it is a terminal).
+    pub progress: bool,
+}
+
+/// What a finished run reports.
+#[derive(Clone, Debug)]
+pub struct RunReport {
+    pub summary: serde_json::Value,
+    pub timeseries: PathBuf,
+    pub summary_path: PathBuf,
+}
+
+/// Fairlead positions of every line at `pose`.
+pub fn fairleads(case: &Case, pose: &Pose, out: &mut [V3]) {
+    for (o, p) in out.iter_mut().zip(&case.system.lines) {
+        *o = pose.to_global(p.fairlead_body);
+    }
+}
+
+/// Static solution at the case's initial pose.
+pub fn initial_statics(case: &Case) -> Result<Statics, Error> {
+    statics::solve(&case.system, &case.motion.pose_at(0.0), &case.water, &case.statics)
+}
+
+/// A CPU backend for `realizations` copies of the case, started from `st`.
+pub fn cpu_backend(case: &Case, st: &Statics, realizations: usize) -> CpuBackend {
+    let state = BatchState::at_rest(&case.system, &st.positions, realizations);
+    CpuBackend::new(
+        case.system.clone(),
+        state,
+        case.water,
+        case.mooring.h,
+        case.mooring.substeps,
+    )
+}
+
+/// Runs a case to completion, or to its first failure with everything so far on disk.
+pub fn run(case: &Case, opts: &RunOptions) -> Result<RunReport, Error> {
+    let t_total = Instant::now();
+    std::fs::create_dir_all(&opts.out_dir).map_err(|e| Error::io(&opts.out_dir, e))?;
+    let ts_path = opts.out_dir.join("timeseries.csv");
+    let summary_path = opts.out_dir.join("summary.json");
+    let st = initial_statics(case)?;
+    let static_wall = t_total.elapsed().as_secs_f64();
+    for (i, l) in st.lines.iter().enumerate() {
+        if !l.converged {
+            eprintln!(
+                "warning: line {}: dynamic relaxation stopped at {:.0} s pseudo time with node speed {:.2e} m/s above the tolerance {:.1e} m/s (raise statics.max_time)",
+                i + 1, l.relaxation_time, l.residual_speed, case.statics.tolerance
+            );
+        }
+    }
+    let mut backend = cpu_backend(case, &st, 1);
+    let n_lines = case.system.lines.len();
+    let mut writer = SeriesWriter::create(&ts_path, channel_names(n_lines), opts.stats_from)?;
+    let mut row = vec![0.0; writer.names.len()];
+    let n_steps = (case.duration / case.dt - 1e-9).ceil() as usize;
+    let (mut from, mut to) = (vec![V3::ZERO; n_lines], vec![V3::ZERO; n_lines]);
+    let mut dofs = case.motion.dofs_at(0.0);
+    fill_row(&mut row, backend.end_forces(), dofs);
+    writer.write(0.0, &row)?;
+    fairleads(case, &Pose::from_dofs_deg(dofs), &mut from);
+    let progress = opts.progress && std::io::stderr().is_terminal();
+    let t_loop = Instant::now();
+    let mut last_report = t_loop;
+    let mut failure = None;
+    let mut steps_done = 0usize;
+    for n in 0..n_steps {
+        let t0 = n as f64 * case.dt;
+        let t1 = (n + 1) as f64 * case.dt;
+        dofs = case.motion.dofs_at(t1);
+        fairleads(case, &Pose::from_dofs_deg(dofs), &mut to);
+        if let Err(e) = backend.step(t0, &from, &to) {
+            failure = Some(e);
+            break;
+        }
+        steps_done += 1;
+        std::mem::swap(&mut from, &mut to);
+        if (n + 1) % case.output_every == 0 {
+            fill_row(&mut row, backend.end_forces(), dofs);
+            writer.write(t1, &row)?;
+        }
+        if progress && last_report.elapsed().as_secs_f64() > 1.0 {
+            last_report = Instant::now();
+            eprint!(
+                "\r  t = {t1:.1} / {:.1} s ({:.0} % done)",
+                case.duration,
+                100.0 * t1 / case.duration
+            );
+        }
+    }
+    if progress {
+        eprintln!();
+    }
+    let wall = t_loop.elapsed().as_secs_f64();
+    let (h, k) = backend.mooring_step();
+    let node_steps = (steps_done * k * case.system.nodes_per_realization()) as f64;
+    let simulated = steps_done as f64 * case.dt;
+    let (channels, steady) = writer.stats_json();
+    let mut summary = json!({
+        "case": case.path.display().to_string(),
+        "stats_from": opts.stats_from,
+        "channels": channels,
+        "steady": steady,
+        "statics": st.lines,
+        "run": {
+            "version": env!("CARGO_PKG_VERSION"),
+            "backend": backend.description(),
+            "status": if failure.is_some() { "failed" } else { "completed" },
+            "steps": steps_done,
+            "dt": case.dt,
+            "mooring_dt": h,
+            "substeps": k,
+            "mooring_dt_limit": case.mooring.limit,
+            "mooring_dt_limited_by": case.mooring.limit_term.to_string(),
+            "simulated_seconds": simulated,
+            "nodes": case.system.nodes_per_realization(),
+            "node_steps": node_steps,
+            "static_wall_seconds": static_wall,
+            "wall_seconds": wall,
+            "node_steps_per_second": node_steps / wall.max(1e-12),
+            "real_time_factor": simulated / wall.max(1e-12),
+        }
+    });
+    if let Some(e) = &failure {
+        summary["run"]["error"] = json!(e.to_string());
+    }
+    summary["run"]["total_wall_seconds"] = json!(t_total.elapsed().as_secs_f64());
+    let text =
+        serde_json::to_string_pretty(&summary).map_err(|e| Error::io(&summary_path, std::io::Error::other(e)))?;
+    write_atomic(&summary_path, text.as_bytes())?;
+    match failure {
+        Some(e) => Err(e),
+        None => Ok(RunReport {
+            summary,
+            timeseries: ts_path,
+            summary_path,
+        }),
+    }
+}
+
+fn fill_row(row: &mut [f64], forces: &[crate::line::kernel::EndForces], dofs: [f64; 6]) {
+    let n = forces.len();
+    for (i, f) in forces.iter().enumerate() {
+        row[i] = f.fairlead.norm();
+        row[n + i] = f.anchor_tension;
+        row[2 * n + 3 * i] = f.fairlead.x;
+        row[2 * n + 3 * i + 1] = f.fairlead.y;
+        row[2 * n + 3 * i + 2] = f.fairlead.z;
+    }
+    row[5 * n..5 * n + 6].copy_from_slice(&dofs);
+}
