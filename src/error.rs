@@ -16,7 +16,8 @@ pub enum Error {
     /// The explicit scheme blew up.
     #[error(
         "the simulation became non-finite at t = {time:.4} s in realization {realization}, line {line}, node {node} \
-         (node 0 = anchor)\n  fix: reduce `simulation.mooring_dt` (or use \"auto\"), or check the line's inputs"
+         (node 0 = anchor); the output so far is kept\n  fix: set `simulation.mooring_dt` below the step it ran with, or check the line's inputs \
+         (drag and added-mass coefficients, motion amplitudes)"
     )]
     NonFinite {
         realization: usize,
@@ -34,7 +35,7 @@ pub enum Error {
     },
 
     /// The static solution could not be found.
-    #[error("statics: {0}")]
+    #[error("statics: {0}\n  fix: check the line's inputs (length, EA, coefficients) or raise `statics.max_time`")]
     Statics(String),
 }
 

@@ -10,6 +10,7 @@ use crate::line::stability::{stable_step, AUTO_FRACTION};
 use crate::line::state::BatchState;
 use crate::line::{LineParams, MooringSystem};
 use crate::motion::Pose;
+use crate::physics::internal_force::resolve_axial_damping;
 use crate::physics::seabed::SeabedParams;
 use crate::vec3::V3;
 use crate::Error;
@@ -32,6 +33,9 @@ impl Default for StaticsOptions {
         }
     }
 }
+
+/// Fraction of critical axial damping that dynamic relaxation uses at least.
+pub const RELAXATION_AXIAL_DAMPING: f64 = 0.5;
 
 /// Static result of one line.
 #[derive(Clone, Debug, Serialize)]
@@ -82,7 +86,8 @@ pub fn initial_shape(p: &LineParams, seabed: &SeabedParams, fairlead: V3) -> (Ve
     };
     let on_seabed = a.z <= seabed.z + 1e-6 * seabed.z.abs().max(1.0);
     let n = p.segments;
-    if p.wet_weight > 0.0 && d.z > 0.0 {
+    // The catenary needs a sinking line; with seabed contact, a fairlead above the anchor.
+    if p.wet_weight > 0.0 && (!on_seabed || d.z > 0.0) {
         if let Ok(c) = Catenary::solve(x_span, d.z, p.length, p.wet_weight, p.ea, on_seabed) {
             let pts = (0..=n)
                 .map(|i| {
@@ -171,9 +176,19 @@ pub fn solve(
     for (li, p) in sys.lines.iter().enumerate() {
         let fair = pose.to_global(p.fairlead_body);
         let (x0, cat) = initial_shape(p, &sys.seabed, fair);
-        let single = MooringSystem::new(vec![p.clone()], sys.env, sys.seabed);
+        // Relaxation damping: at least half of critical axial damping on the highest mode, so
+        // that the axial ringing a poor first guess starts dies out; kinetic damping takes care
+        // of the slow modes. The static state does not depend on damping.
+        let mut relaxed = p.clone();
+        relaxed.ba = relaxed.ba.max(resolve_axial_damping(
+            -RELAXATION_AXIAL_DAMPING,
+            p.l0,
+            p.ea,
+            p.mass_per_length,
+        ));
+        let single = MooringSystem::new(vec![relaxed], sys.env, sys.seabed);
         let mut st = BatchState::at_rest(&single, &x0, 1);
-        let h = AUTO_FRACTION * stable_step(p, &sys.seabed).limit().0;
+        let h = AUTO_FRACTION * stable_step(&single.lines[0], &sys.seabed).limit().0;
         let (t, speed, converged) = relax_line(&single, water, &mut st, h, opts);
         if !speed.is_finite() {
             return Err(Error::Statics(format!(

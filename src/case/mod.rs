@@ -82,7 +82,14 @@ impl Case {
             } else {
                 "give a value of the type named above (README, Case file reference)".to_string()
             };
-            Error::input(path, if key == "." { "(top level)".into() } else { key }, inner, fix)
+            // Name the missing key itself, not only its table.
+            let key = match inner.strip_prefix("missing field `").and_then(|r| r.strip_suffix('`')) {
+                Some(field) if key == "." => field.to_string(),
+                Some(field) => format!("{key}.{field}"),
+                None if key == "." => "(top level)".into(),
+                None => key,
+            };
+            Error::input(path, key, inner, fix)
         })?;
         validate(spec, path)
     }
@@ -504,7 +511,7 @@ pub fn read_motion_table(path: &Path) -> Result<Motion, Error> {
         }
         let t = f[time_col];
         if let Some(&last) = time.last() {
-            if !(t > last) {
+            if t <= last || t.is_nan() {
                 return Err(Error::input(
                     path,
                     &key,

@@ -60,7 +60,7 @@ impl Catenary {
     /// `ea` [N] whose fairlead sits `x_span` [m] horizontally from and `z_span` [m] above its
     /// anchor. `contact` allows line to rest on the seabed (the anchor lies on it).
     pub fn solve(x_span: f64, z_span: f64, l: f64, w: f64, ea: f64, contact: bool) -> Result<Catenary, CatenaryError> {
-        if !(w > 0.0) {
+        if w <= 0.0 || w.is_nan() {
             return Err(CatenaryError(format!(
                 "wet weight {w} N/m is not positive: no catenary"
             )));

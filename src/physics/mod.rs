@@ -22,9 +22,11 @@ mod tests {
 
     #[test]
     fn oc3_wet_weight() {
-        // method.md section 1 and section 4: 698.094 N/m (published, 6 significant digits).
+        // method.md sections 1 and 4: 698.094 N/m published (6 significant digits); MoorPy
+        // computes 698.094536915375 from the same inputs (moorpy_static.json).
         let w = wet_weight_per_length(77.7066, 0.09, 1025.0, 9.80665);
-        assert!((w - 698.094).abs() < 5e-4, "w = {w}");
+        assert!((w - 698.094536915375).abs() < 1e-9, "w = {w}");
+        assert!((w - 698.094).abs() < 1e-3, "w = {w}");
     }
 
     #[test]

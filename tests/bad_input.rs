@@ -1,0 +1,192 @@
+//! Every error a user can cause names the file, the key and a fix (issue 2, "Bad input").
+
+mod common;
+use common::*;
+use std::path::Path;
+use vfmoor::case::Case;
+
+fn oc3_text() -> String {
+    std::fs::read_to_string(root().join("cases/oc3_mooring.toml")).unwrap()
+}
+
+/// Loads `text` (as file `bad.toml`) with overrides and returns the error message.
+fn error(text: &str, sets: &[&str]) -> String {
+    let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+    match Case::from_str(text, Path::new("cases/bad.toml"), &sets) {
+        Ok(_) => panic!("accepted a bad case (sets {sets:?})"),
+        Err(e) => e.to_string(),
+    }
+}
+
+fn assert_names(msg: &str, file: &str, key: &str, hint: &str) {
+    println!("{msg}\n");
+    assert!(msg.contains(file), "message does not name the file {file}: {msg}");
+    assert!(msg.contains(key), "message does not name the key {key}: {msg}");
+    assert!(msg.contains("fix:"), "message gives no fix: {msg}");
+    assert!(
+        msg.to_lowercase().contains(&hint.to_lowercase()),
+        "message lacks `{hint}`: {msg}"
+    );
+}
+
+#[test]
+fn missing_key() {
+    let text = oc3_text().replacen("length = 902.2\n", "", 1);
+    assert_names(
+        &error(&text, &[]),
+        "cases/bad.toml",
+        "lines[0].length",
+        "missing field `length`",
+    );
+}
+
+#[test]
+fn unknown_key() {
+    let text = oc3_text().replace("duration = 200.0", "durration = 200.0");
+    assert_names(
+        &error(&text, &[]),
+        "cases/bad.toml",
+        "simulation.durration",
+        "unknown field",
+    );
+}
+
+#[test]
+fn wrong_type() {
+    let text = oc3_text().replace("duration = 200.0", "duration = \"long\"");
+    assert_names(
+        &error(&text, &[]),
+        "cases/bad.toml",
+        "simulation.duration",
+        "expected f64",
+    );
+}
+
+#[test]
+fn syntax_error_gives_the_line() {
+    let text = oc3_text().replace("duration = 200.0", "duration = = 200.0");
+    assert_names(&error(&text, &[]), "cases/bad.toml", "line 7", "syntax");
+}
+
+#[test]
+fn non_positive_length() {
+    assert_names(
+        &error(&oc3_text(), &["lines.1.length=-5"]),
+        "cases/bad.toml",
+        "lines[1].length",
+        "must be positive",
+    );
+}
+
+#[test]
+fn non_positive_ea() {
+    assert_names(
+        &error(&oc3_text(), &["line_types.0.ea=0"]),
+        "cases/bad.toml",
+        "line_types[0].ea",
+        "must be positive",
+    );
+}
+
+#[test]
+fn non_positive_diameter() {
+    assert_names(
+        &error(&oc3_text(), &["line_types.0.diameter=-0.09"]),
+        "cases/bad.toml",
+        "line_types[0].diameter",
+        "must be positive",
+    );
+}
+
+#[test]
+fn non_positive_mass() {
+    assert_names(
+        &error(&oc3_text(), &["line_types.0.mass_per_length=0"]),
+        "cases/bad.toml",
+        "line_types[0].mass_per_length",
+        "must be positive",
+    );
+}
+
+#[test]
+fn anchor_below_seabed() {
+    assert_names(
+        &error(&oc3_text(), &["lines.2.anchor=[-426.935, -739.473112, -330.0]"]),
+        "cases/bad.toml",
+        "lines[2].anchor",
+        "below the seabed",
+    );
+}
+
+#[test]
+fn fewer_than_one_segment() {
+    assert_names(
+        &error(&oc3_text(), &["lines.0.segments=0"]),
+        "cases/bad.toml",
+        "lines[0].segments",
+        "at least 1",
+    );
+}
+
+#[test]
+fn line_too_short_to_reach_its_fairlead() {
+    // Anchor-fairlead distance 884.8 m; 800 m stretched by 10 % reaches 880 m.
+    assert_names(
+        &error(&oc3_text(), &["lines.0.length=800"]),
+        "cases/bad.toml",
+        "lines[0].length",
+        "cannot reach",
+    );
+}
+
+#[test]
+fn unknown_line_type() {
+    assert_names(
+        &error(&oc3_text(), &["lines.0.type=\"chain\""]),
+        "cases/bad.toml",
+        "lines[0].type",
+        "\"main\"",
+    );
+}
+
+#[test]
+fn time_step_above_the_stable_limit() {
+    // The OC3 limit is 6.06 ms (seabed contact); 10 ms is refused, with the term that sets it.
+    let msg = error(&oc3_text(), &["simulation.mooring_dt=0.01"]);
+    assert_names(&msg, "cases/bad.toml", "simulation.mooring_dt", "seabed contact");
+    assert!(msg.contains("stable limit") && msg.contains("auto"), "{msg}");
+}
+
+#[test]
+fn mooring_step_must_divide_the_coupling_step() {
+    assert_names(
+        &error(&oc3_text(), &["simulation.mooring_dt=0.003"]),
+        "cases/bad.toml",
+        "simulation.mooring_dt",
+        "does not divide",
+    );
+}
+
+#[test]
+fn motion_table_with_non_increasing_time() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("motion.csv"), "time,surge\n0.0,0.0\n1.0,0.5\n1.0,1.0\n").unwrap();
+    let case = dir.path().join("case.toml");
+    let text = oc3_text().replace(
+        "kind = \"sinusoid\"\nsurge = { amplitude = 5.0, period = 10.0, phase = 0.0 }",
+        "kind = \"table\"\nfile = \"motion.csv\"",
+    );
+    std::fs::write(&case, text).unwrap();
+    let msg = Case::load(&case, &[]).unwrap_err().to_string();
+    assert_names(&msg, "motion.csv", "line 4", "does not increase");
+}
+
+#[test]
+fn bad_override() {
+    assert_names(
+        &error(&oc3_text(), &["lines.9.length=3"]),
+        "--set",
+        "lines.9.length",
+        "past the end",
+    );
+}

@@ -1,0 +1,218 @@
+//! The command line as a user runs it: `check`, `statics --json`, `run` outputs, errors and exit
+//! codes, failure handling.
+
+mod common;
+use common::*;
+use std::process::Command;
+
+fn vfmoor(args: &[&str]) -> (bool, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_vfmoor"))
+        .args(args)
+        .current_dir(root())
+        .output()
+        .unwrap();
+    (
+        out.status.success(),
+        String::from_utf8_lossy(&out.stdout).into(),
+        String::from_utf8_lossy(&out.stderr).into(),
+    )
+}
+
+#[test]
+fn check_prints_the_stable_step_and_its_limiting_term() {
+    let (ok, out, err) = vfmoor(&["check", "cases/oc3_mooring.toml"]);
+    assert!(ok, "{err}");
+    println!("{out}");
+    // method.md section 1: OC3 bound 6.1 ms from seabed contact; auto takes 3 substeps of 3.333 ms.
+    assert!(out.contains("seabed contact 6.056 ms"), "{out}");
+    assert!(out.contains("698.095 N/m"), "{out}");
+    assert!(
+        out.contains("mooring step 3.3333 ms") && out.contains("3 substep(s)"),
+        "{out}"
+    );
+    assert!(out.contains("93 nodes"), "{out}");
+}
+
+#[test]
+fn statics_json_has_the_documented_keys_and_takes_negative_offsets() {
+    let (ok, out, err) = vfmoor(&["statics", "cases/oc3_statics.toml", "--offset=-10,0,0,0,0,0", "--json"]);
+    assert!(ok, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let lines = v["lines"].as_array().unwrap();
+    assert_eq!(lines.len(), 3);
+    for l in lines {
+        let f: Vec<f64> = l["fairlead_force"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
+        let t = l["fairlead_tension"].as_f64().unwrap();
+        assert!((f.iter().map(|x| x * x).sum::<f64>().sqrt() - t).abs() < 1e-6 * t);
+        assert!((l["horizontal"].as_f64().unwrap() - f[0].hypot(f[1])).abs() < 1e-6 * t);
+        assert!((l["vertical"].as_f64().unwrap() - f[2].abs()).abs() < 1e-6 * t);
+        for k in ["anchor_tension", "laid_length"] {
+            assert!(l[k].as_f64().unwrap() >= 0.0);
+        }
+    }
+    // Surge -10 m loads line 1 (anchor at +x): moorpy_offset_curve.csv gives 1,356,848 N (tested
+    // to 0.5 % in oc3_statics.rs); here only the direction of the effect.
+    let t1 = lines[0]["fairlead_tension"].as_f64().unwrap();
+    let t2 = lines[1]["fairlead_tension"].as_f64().unwrap();
+    assert!(t1 > 1.2e6 && t2 < 9.0e5, "{t1} {t2}");
+    let load = v["platform_load"].as_array().unwrap();
+    assert_eq!(load.len(), 6);
+    assert!(load[0].as_f64().unwrap() > 0.0, "restoring force towards +x");
+}
+
+#[test]
+fn run_writes_streamed_csv_and_summary_with_overrides() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("r");
+    let (ok, stdout, err) = vfmoor(&[
+        "run",
+        "cases/oc3_mooring.toml",
+        "--out",
+        out.to_str().unwrap(),
+        "--stats-from",
+        "2",
+        "--set",
+        "simulation.duration=5",
+        "--set",
+        "lines.0.segments=20",
+        "--set",
+        "motion.surge.amplitude=2",
+        "--quiet",
+    ]);
+    assert!(ok, "{err}");
+    assert!(stdout.contains("timeseries.csv"), "{stdout}");
+    let csv = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header = lines.next().unwrap();
+    assert!(header.starts_with("time,FairTen1,FairTen2,FairTen3,AnchTen1,AnchTen2,AnchTen3,FairFx1,FairFy1,FairFz1,"));
+    assert!(header.ends_with("PtfmSurge,PtfmSway,PtfmHeave,PtfmRoll,PtfmPitch,PtfmYaw"));
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 51, "0 to 5 s every 0.1 s");
+    // PtfmSurge follows the override: 2 sin(2 pi t / 10).
+    let surge = header.split(',').position(|h| h == "PtfmSurge").unwrap();
+    let r = &rows[25];
+    assert!((r[surge] - 2.0 * (2.0 * std::f64::consts::PI * r[0] / 10.0).sin()).abs() < 1e-9);
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    for k in ["min", "max", "mean", "std"] {
+        assert!(s["channels"]["FairTen1"][k].is_f64());
+        assert!(s["steady"]["AnchTen3"][k].is_f64());
+    }
+    let run = &s["run"];
+    for k in [
+        "wall_seconds",
+        "total_wall_seconds",
+        "node_steps_per_second",
+        "real_time_factor",
+    ] {
+        assert!(run[k].as_f64().unwrap() > 0.0, "{k}");
+    }
+    assert_eq!(run["steps"].as_u64(), Some(500));
+    assert_eq!(run["status"], "completed");
+    assert!(run["backend"].as_str().unwrap().starts_with("cpu"));
+    assert_eq!(run["version"], env!("CARGO_PKG_VERSION"));
+    // 20 segments on line 1: 21 + 31 + 31 nodes.
+    assert_eq!(run["nodes"].as_u64(), Some(83));
+}
+
+#[test]
+fn bad_input_exits_non_zero_with_one_message() {
+    let (ok, _, err) = vfmoor(&["check", "cases/oc3_mooring.toml", "--set", "lines.0.segments=0"]);
+    assert!(!ok);
+    assert!(
+        err.starts_with("error: cases/oc3_mooring.toml: `lines[0].segments`"),
+        "{err}"
+    );
+    assert!(err.contains("fix:"));
+    let (ok, _, err) = vfmoor(&["statics", "cases/oc3_statics.toml", "--offset=1,2"]);
+    assert!(!ok && err.contains("six values"), "{err}");
+    let (ok, _, err) = vfmoor(&["run", "cases/no_such_case.toml", "--out", "/tmp/x"]);
+    assert!(!ok && err.contains("no_such_case.toml"), "{err}");
+}
+
+#[test]
+fn non_finite_run_names_line_node_and_time_and_keeps_the_output() {
+    // Normal drag 1e4 makes the lagged-velocity drag unstable at the automatic step (the stable
+    // step accounts for axial and seabed terms, not for velocity-dependent drag).
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("r");
+    let (ok, _, err) = vfmoor(&[
+        "run",
+        "cases/oc3_mooring.toml",
+        "--out",
+        out.to_str().unwrap(),
+        "--set",
+        "line_types.0.cd_normal=1e4",
+        "--set",
+        "simulation.duration=30",
+        "--quiet",
+    ]);
+    assert!(!ok);
+    println!("{err}");
+    assert!(
+        err.contains("non-finite") && err.contains("line 1, node") && err.contains("t = "),
+        "{err}"
+    );
+    let csv = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
+    let n_cols = csv.lines().next().unwrap().split(',').count();
+    let rows: Vec<&str> = csv.lines().skip(1).collect();
+    assert!(!rows.is_empty());
+    for r in &rows {
+        assert_eq!(r.split(',').count(), n_cols, "every written row is whole");
+    }
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(s["run"]["status"], "failed");
+    assert!(s["run"]["error"].as_str().unwrap().contains("node"));
+}
+
+#[test]
+fn motion_table_reproduces_the_sinusoid() {
+    // A table sampled every 0.01 s from the case (b) sinusoid, relative to the case file, gives
+    // the same tensions to within the interpolation error (0.1 % of the static tension).
+    let dir = tempfile::tempdir().unwrap();
+    let mut table = String::from("time,surge,sway,heave,roll,pitch,yaw\n");
+    for i in 0..=2000 {
+        let t = i as f64 * 0.01;
+        table += &format!(
+            "{t},{},0,0,0,0,0\n",
+            5.0 * (2.0 * std::f64::consts::PI * t / 10.0).sin()
+        );
+    }
+    std::fs::write(dir.path().join("motion.csv"), table).unwrap();
+    let text = std::fs::read_to_string(root().join("cases/oc3_mooring.toml"))
+        .unwrap()
+        .replace(
+            "kind = \"sinusoid\"\nsurge = { amplitude = 5.0, period = 10.0, phase = 0.0 }",
+            "kind = \"table\"\nfile = \"motion.csv\"",
+        );
+    let case_path = dir.path().join("table.toml");
+    std::fs::write(&case_path, text).unwrap();
+    let sets = ["simulation.duration=20".to_string()];
+    let a = vfmoor::case::Case::load(&case_path, &sets).unwrap();
+    let b = case("oc3_mooring.toml", &["simulation.duration=20"]);
+    let opts = |d: &str| vfmoor::run::RunOptions {
+        out_dir: dir.path().join(d),
+        stats_from: 0.0,
+        progress: false,
+    };
+    let ra = vfmoor::run::run(&a, &opts("a")).unwrap();
+    let rb = vfmoor::run::run(&b, &opts("b")).unwrap();
+    let ta = std::fs::read_to_string(ra.timeseries).unwrap();
+    let tb = std::fs::read_to_string(rb.timeseries).unwrap();
+    let mut worst: f64 = 0.0;
+    for (la, lb) in ta.lines().skip(1).zip(tb.lines().skip(1)) {
+        let fa: f64 = la.split(',').nth(1).unwrap().parse().unwrap();
+        let fb: f64 = lb.split(',').nth(1).unwrap().parse().unwrap();
+        worst = worst.max((fa - fb).abs());
+    }
+    println!("table vs sinusoid: largest FairTen1 difference {worst:.1} N");
+    assert!(worst < 1e-3 * 911e3);
+}

@@ -1,0 +1,84 @@
+//! OC3 case (b) against MoorDyn 2.7.2 (tests/data/moordyn_case_b_fairten.csv, from
+//! shared/validation/oc3/moordyn_case_b_T10_A5.csv): all fairleads surge 5 m at 10 s from static
+//! equilibrium, no ramp. Over t >= 50 s, the max, min, mean and std of every line's fairlead
+//! tension within 3 % of MoorDyn's (or 18 kN where 3 % is less), and the RMS of the difference
+//! between the series under 5 % of MoorDyn's std (issue 2).
+
+mod common;
+use common::*;
+use vfmoor::run::{run, RunOptions};
+
+fn read_csv(path: &std::path::Path) -> (Vec<String>, Vec<Vec<f64>>) {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines().filter(|l| !l.starts_with('#'));
+    let header = lines.next().unwrap().split(',').map(str::to_string).collect();
+    let rows = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    (header, rows)
+}
+
+fn stats(x: &[f64]) -> [f64; 4] {
+    let n = x.len() as f64;
+    let mean = x.iter().sum::<f64>() / n;
+    let std = (x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n).sqrt();
+    [
+        x.iter().cloned().fold(f64::MIN, f64::max),
+        x.iter().cloned().fold(f64::MAX, f64::min),
+        mean,
+        std,
+    ]
+}
+
+#[test]
+fn case_b_matches_moordyn() {
+    let case = case("oc3_mooring.toml", &[]);
+    let dir = tempfile::tempdir().unwrap();
+    let rep = run(
+        &case,
+        &RunOptions {
+            out_dir: dir.path().to_path_buf(),
+            stats_from: 50.0,
+            progress: false,
+        },
+    )
+    .unwrap();
+    let (oh, ours) = read_csv(&rep.timeseries);
+    let (_, refs) = read_csv(&data("moordyn_case_b_fairten.csv"));
+    assert_eq!(ours.len(), refs.len(), "both sampled every 0.1 s over 200 s");
+    for line in 1..=3 {
+        let c = oh.iter().position(|h| *h == format!("FairTen{line}")).unwrap();
+        let (mut a, mut b) = (vec![], vec![]);
+        for (o, r) in ours.iter().zip(&refs) {
+            assert!((o[0] - r[0]).abs() < 1e-6, "time columns differ");
+            if r[0] >= 50.0 - 1e-9 {
+                a.push(o[c]);
+                b.push(r[line]);
+            }
+        }
+        let (sa, sb) = (stats(&a), stats(&b));
+        for (k, name) in ["max", "min", "mean", "std"].iter().enumerate() {
+            let tol = (0.03 * sb[k].abs()).max(18e3);
+            println!(
+                "line {line} {name}: {:.1} kN vs MoorDyn {:.1} kN (diff {:.2} kN, tolerance {:.1} kN)",
+                sa[k] / 1e3,
+                sb[k] / 1e3,
+                (sa[k] - sb[k]) / 1e3,
+                tol / 1e3
+            );
+            assert!((sa[k] - sb[k]).abs() < tol);
+        }
+        let rms = (a.iter().zip(&b).map(|(x, y)| (x - y).powi(2)).sum::<f64>() / a.len() as f64).sqrt();
+        println!(
+            "line {line}: RMS difference {:.2} kN = {:.3} % of MoorDyn's std",
+            rms / 1e3,
+            100.0 * rms / sb[3]
+        );
+        assert!(rms < 0.05 * sb[3]);
+    }
+    // The summary's steady statistics are those of the same window.
+    let s = &rep.summary["steady"]["FairTen1"];
+    let c = oh.iter().position(|h| h == "FairTen1").unwrap();
+    let a: Vec<f64> = ours.iter().filter(|r| r[0] >= 50.0 - 1e-9).map(|r| r[c]).collect();
+    assert!((s["mean"].as_f64().unwrap() - stats(&a)[2]).abs() < 1e-6 * stats(&a)[2]);
+}

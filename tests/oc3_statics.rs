@@ -1,0 +1,148 @@
+//! OC3-Hywind statics against MoorPy 1.3.0 (tests/data/moorpy_static.json and
+//! moorpy_offset_curve.csv, copied from shared/validation/oc3). Tolerances are issue 2's.
+
+mod common;
+use common::*;
+use vfmoor::case::Case;
+use vfmoor::motion::Pose;
+use vfmoor::statics::{self, Statics};
+
+fn moorpy() -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(data("moorpy_static.json")).unwrap()).unwrap()
+}
+
+fn solve(case: &Case, dofs: [f64; 6]) -> Statics {
+    statics::solve(&case.system, &Pose::from_dofs_deg(dofs), &case.water, &case.statics).unwrap()
+}
+
+#[test]
+fn undisplaced_state_matches_moorpy() {
+    let case = case("oc3_statics.toml", &[]);
+    let st = solve(&case, [0.0; 6]);
+    let m = moorpy();
+    for (i, l) in st.lines.iter().enumerate() {
+        let r = &m["static_undisplaced"][format!("line{}", i + 1)];
+        let t_ref = r["fairlead_tension_N"].as_f64().unwrap();
+        let laid_ref = r["seabed_length_m"].as_f64().unwrap();
+        println!(
+            "line {}: tension {:.1} N vs {t_ref:.1} N ({:.4} %), laid {:.2} m vs {laid_ref:.2} m",
+            i + 1,
+            l.fairlead_tension,
+            100.0 * rel(l.fairlead_tension, t_ref),
+            l.laid_length
+        );
+        assert!(l.converged);
+        // 0.3 % on the fairlead tension; laid length within one segment (30.07 m).
+        assert!(rel(l.fairlead_tension, t_ref) < 3e-3);
+        assert!((l.laid_length - laid_ref).abs() < 902.2 / 30.0);
+        // The line pulls the platform towards its anchor and down.
+        let f = r["fairlead_force_on_platform_xyz_N"].as_array().unwrap();
+        for (k, fk) in f.iter().enumerate() {
+            let fk = fk.as_f64().unwrap();
+            assert!(
+                (l.fairlead_force[k] - fk).abs() < 3e-3 * t_ref,
+                "component {k}: {} vs {fk}",
+                l.fairlead_force[k]
+            );
+        }
+    }
+    // Total vertical load -1,607,184 N (published -1,607,000 N) within 0.3 %.
+    let fz_ref = m["static_undisplaced"]["total_force_on_platform_6dof"][2]
+        .as_f64()
+        .unwrap();
+    println!(
+        "total Fz {:.1} N vs {fz_ref:.1} N ({:.4} %)",
+        st.platform_load[2],
+        100.0 * rel(st.platform_load[2], fz_ref)
+    );
+    assert!(rel(st.platform_load[2], fz_ref) < 3e-3);
+}
+
+#[test]
+fn stiffness_by_central_differences_matches_moorpy() {
+    let case = case("oc3_statics.toml", &[]);
+    let m = moorpy();
+    let k_ref = &m["stiffness"]["K_analytic_moorpy_getCoupledStiffnessA"];
+    let kref = |i: usize, j: usize| k_ref[i][j].as_f64().unwrap();
+    // Offsets of 2 m and 2 deg. On the discrete line the local stiffness ripples as the touchdown
+    // crosses a node (K33 by +-0.1 m differences swings from 11.07e3 to 12.30e3 N/m between 30 and
+    // 45 segments); a +-2 m difference spans most of a segment's touchdown travel and averages
+    // the ripple out, as MoorPy's continuous catenary does exactly.
+    let delta = [2.0, 2.0, 2.0, 2.0, 2.0, 2.0];
+    let unit = [1.0, 1.0, 1.0, 1f64.to_radians(), 1f64.to_radians(), 1f64.to_radians()];
+    let column = |j: usize| {
+        let mut p = [0.0; 6];
+        p[j] = delta[j];
+        let plus = solve(&case, p).platform_load;
+        p[j] = -delta[j];
+        let minus = solve(&case, p).platform_load;
+        let mut c = [0.0; 6];
+        for i in 0..6 {
+            c[i] = -(plus[i] - minus[i]) / (2.0 * delta[j] * unit[j]);
+        }
+        c
+    };
+    let cols: Vec<[f64; 6]> = (0..6).map(column).collect();
+    let k = |i: usize, j: usize| cols[j][i];
+    for (i, tol) in [(0, 0.01), (2, 0.01), (3, 0.01), (4, 0.01), (5, 0.01)] {
+        println!(
+            "K{}{}: {:.6e} vs MoorPy {:.6e} ({:.3} %)",
+            i + 1,
+            i + 1,
+            k(i, i),
+            kref(i, i),
+            100.0 * rel(k(i, i), kref(i, i))
+        );
+        assert!(rel(k(i, i), kref(i, i)) < tol);
+    }
+    println!(
+        "K15: {:.6e} vs MoorPy {:.6e} ({:.3} %)",
+        k(0, 4),
+        kref(0, 4),
+        100.0 * rel(k(0, 4), kref(0, 4))
+    );
+    assert!(rel(k(0, 4), kref(0, 4)) < 0.02);
+    // Symmetry of the OC3 pattern: K22 = K11.
+    assert!(rel(k(1, 1), k(0, 0)) < 0.01);
+}
+
+#[test]
+fn offset_curve_matches_moorpy() {
+    let case = case("oc3_statics.toml", &[]);
+    let text = std::fs::read_to_string(data("moorpy_offset_curve.csv")).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let (c_s, c_t) = (
+        col("surge_m"),
+        [col("L1_fair_T_N"), col("L2_fair_T_N"), col("L3_fair_T_N")],
+    );
+    let mut checked = 0;
+    let mut worst: f64 = 0.0;
+    for row in lines {
+        let v: Vec<f64> = row.split(',').map(|x| x.parse().unwrap()).collect();
+        let surge = v[c_s];
+        if surge.abs() > 20.0 + 1e-9 {
+            continue;
+        }
+        let st = solve(&case, [surge, 0.0, 0.0, 0.0, 0.0, 0.0]);
+        for (li, &c) in c_t.iter().enumerate() {
+            let e = rel(st.lines[li].fairlead_tension, v[c]);
+            worst = worst.max(e);
+            // 0.5 % on every line's fairlead tension.
+            assert!(
+                e < 5e-3,
+                "surge {surge} m, line {}: {:.1} vs {:.1} N",
+                li + 1,
+                st.lines[li].fairlead_tension,
+                v[c]
+            );
+        }
+        checked += 1;
+    }
+    println!(
+        "offset curve: worst fairlead-tension difference {:.4} % over {checked} offsets",
+        100.0 * worst
+    );
+    assert_eq!(checked, 21);
+}
