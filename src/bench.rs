@@ -68,8 +68,15 @@ pub fn measure(case: &Case, st: &Statics, realizations: usize, duration: f64) ->
     })
 }
 
-/// Measures every (threads, realizations) pair, each on its own rayon pool.
-pub fn sweep(case: &Case, realizations: &[usize], threads: &[usize], duration: f64) -> Result<Vec<BenchRow>, Error> {
+/// Measures every (threads, realizations) pair, each on its own rayon pool, `repeat` times, and
+/// keeps the fastest of the repeats (the machine's noise only ever slows a run down).
+pub fn sweep(
+    case: &Case,
+    realizations: &[usize],
+    threads: &[usize],
+    duration: f64,
+    repeat: usize,
+) -> Result<Vec<BenchRow>, Error> {
     let st = initial_statics(case)?;
     let mut rows = Vec::new();
     for &t in threads {
@@ -78,7 +85,14 @@ pub fn sweep(case: &Case, realizations: &[usize], threads: &[usize], duration: f
             .build()
             .map_err(|e| Error::input("--threads", "threads", e.to_string(), "give a positive thread count"))?;
         for &r in realizations {
-            rows.push(pool.install(|| measure(case, &st, r, duration))?);
+            let mut best: Option<BenchRow> = None;
+            for _ in 0..repeat.max(1) {
+                let row = pool.install(|| measure(case, &st, r, duration))?;
+                if best.as_ref().is_none_or(|b| row.wall_seconds < b.wall_seconds) {
+                    best = Some(row);
+                }
+            }
+            rows.extend(best);
         }
     }
     Ok(rows)

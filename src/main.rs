@@ -69,6 +69,9 @@ enum Cmd {
         /// Comma-separated thread counts (default: 1 and all cores).
         #[arg(long, value_delimiter = ',')]
         threads: Vec<usize>,
+        /// Repeats per configuration; the fastest is reported.
+        #[arg(long, default_value_t = 3)]
+        repeat: usize,
         /// Print JSON rows instead of a table.
         #[arg(long)]
         json: bool,
@@ -174,6 +177,7 @@ fn real_main() -> Result<()> {
             duration,
             realizations,
             threads,
+            repeat,
             json,
             sets,
         } => {
@@ -188,7 +192,7 @@ fn real_main() -> Result<()> {
             } else {
                 threads
             };
-            let rows = vfmoor::bench::sweep(&c, &realizations, &threads, duration)?;
+            let rows = vfmoor::bench::sweep(&c, &realizations, &threads, duration, repeat)?;
             if json {
                 println!("{}", serde_json::to_string_pretty(&rows)?);
             } else {

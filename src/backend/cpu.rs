@@ -1,8 +1,9 @@
 //! CPU (f64) line backend: the reference path and the fallback.
 //!
 //! Lines of all realizations are independent within a coupling step, so they are stepped in
-//! parallel with rayon when the batch is large enough to pay for the fork-join (a few microseconds);
-//! a single OC3 realization (3 lines, 93 nodes) runs on one thread.
+//! parallel with rayon. The fork-join costs a few microseconds, which a single OC3 realization
+//! (3 lines, 279 node-steps per coupling step) already repays on 2 cores (`vfmoor bench`: 3.4e7
+//! against 2.5e7 node-steps/s serial); only smaller batches run serially.
 
 use super::LineBackend;
 use crate::kinematics::UniformCurrent;
@@ -13,9 +14,8 @@ use crate::vec3::V3;
 use crate::Error;
 use rayon::prelude::*;
 
-/// Node-steps per coupling step above which lines are stepped in parallel (measured with
-/// `vfmoor bench`: below ~10 k node-steps the fork-join costs more than it saves).
-pub const PARALLEL_MIN_NODE_STEPS: usize = 10_000;
+/// Node-steps per coupling step from which lines are stepped in parallel.
+pub const PARALLEL_MIN_NODE_STEPS: usize = 256;
 
 pub struct CpuBackend {
     sys: MooringSystem,

@@ -56,11 +56,11 @@ struct Elem {
 fn element(p: &LineParams, xa: V3, xb: V3, va: V3, vb: V3, sigma: &mut f64, length: &mut f64) -> Elem {
     let d = xb - xa;
     let l = d.norm();
-    let e = d / l;
-    let tension = path_unit(sigma, length, l, p.l0, p.e_mod, p.area, p.strain);
+    let e = d * (1.0 / l);
+    let tension = path_unit(sigma, length, l, &p.axial());
     Elem {
         e,
-        s: tension + axial_damping(p.ba, e, va, vb, p.l0),
+        s: tension + axial_damping(p.ba, e, va, vb, p.inv_l0),
     }
 }
 
@@ -99,14 +99,22 @@ pub fn step_line<W: WaterKinematics>(
     let inv_h = 1.0 / h;
     let mass = p.node_mass;
     let area = 2.0 * p.contact_area_share;
-    let mut bad: Option<NonFinite> = None;
     for m in 0..span.substeps {
         let t = span.t0 + m as f64 * h;
         let fair_new = span.fair_from.lerp(span.fair_to, (m + 1) as f64 / span.substeps as f64);
         // Velocities are lagged, (x^n - x^{n-1}) / h: the explicit scheme has no x^{n+1} yet.
-        let mut v_lo = (x[0] - xp[0]) * inv_h;
         let mut v_j = (x[1] - xp[1]) * inv_h;
-        let mut lo = element(p, x[0], x[1], v_lo, v_j, &mut sigma[0], &mut length[0]);
+        let mut lo = element(
+            p,
+            x[0],
+            x[1],
+            (x[0] - xp[0]) * inv_h,
+            v_j,
+            &mut sigma[0],
+            &mut length[0],
+        );
+        // Sum of the new coordinates: non-finite if any is; checked once per substep.
+        let mut check = 0.0;
         for j in 1..n {
             let xj = x[j];
             let v_hi = (x[j + 1] - xp[j + 1]) * inv_h;
@@ -119,20 +127,17 @@ pub fn step_line<W: WaterKinematics>(
             hydro_weight_share::<W>(p, &hi, v_rel, a_w, &mut f, &mut added);
             f += seabed_force(xj, v_j, area, seabed);
             let x_new = central_difference(xj, xp[j], f, mass, added, span.xi, h);
-            if bad.is_none() && !x_new.is_finite() {
-                bad = Some(NonFinite { node: j, time: t + h });
-            }
+            check += x_new.x + x_new.y + x_new.z;
             xp[j] = x_new;
             lo = hi;
-            v_lo = v_j;
             v_j = v_hi;
         }
-        let _ = v_lo;
         xp[0] = x[0];
         xp[n] = fair_new;
         std::mem::swap(&mut x, &mut xp);
-        if let Some(b) = bad {
-            return Err(b);
+        if !check.is_finite() {
+            let node = x.iter().position(|xi| !xi.is_finite()).unwrap_or(0);
+            return Err(NonFinite { node, time: t + h });
         }
     }
     if span.substeps % 2 == 1 {

@@ -10,7 +10,7 @@ pub mod kernel;
 pub mod stability;
 pub mod state;
 
-use crate::physics::internal_force::{resolve_axial_damping, StrainMeasure};
+use crate::physics::internal_force::{resolve_axial_damping, AxialSection, StrainMeasure};
 use crate::physics::morison::MorisonShare;
 use crate::physics::seabed::SeabedParams;
 use crate::physics::wet_weight_per_length;
@@ -25,6 +25,8 @@ pub struct LineParams {
     pub length: f64,
     /// Unstretched element length l0 = L / N [m].
     pub l0: f64,
+    /// 1 / l0 [1/m].
+    pub inv_l0: f64,
     /// Hydrodynamic diameter d [m].
     pub diameter: f64,
     /// Cross-section area pi d^2 / 4 [m^2].
@@ -100,6 +102,7 @@ impl LineParams {
             segments: n,
             length: inp.length,
             l0,
+            inv_l0: 1.0 / l0,
             diameter: inp.diameter,
             area,
             mass_per_length: inp.mass_per_length,
@@ -123,6 +126,18 @@ impl LineParams {
             anchor: inp.anchor,
             fairlead_body: inp.fairlead_body,
             type_name: inp.type_name.clone(),
+        }
+    }
+
+    /// The element properties the internal force needs.
+    #[inline(always)]
+    pub fn axial(&self) -> AxialSection {
+        AxialSection {
+            l0: self.l0,
+            inv_l0: self.inv_l0,
+            e_mod: self.e_mod,
+            area: self.area,
+            measure: self.strain,
         }
     }
 

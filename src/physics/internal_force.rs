@@ -40,6 +40,20 @@ pub fn tension_total(length: f64, l0: f64, ea: f64) -> f64 {
     }
 }
 
+/// Axial properties of an element, as the internal force needs them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AxialSection {
+    /// Unstretched length l0 [m].
+    pub l0: f64,
+    /// 1 / l0 [1/m], so that the hot loop multiplies instead of dividing.
+    pub inv_l0: f64,
+    /// Young's modulus E = EA / A [Pa].
+    pub e_mod: f64,
+    /// Area A [m^2].
+    pub area: f64,
+    pub measure: StrainMeasure,
+}
+
 /// One path unit `a -> b` of the incremental (VFIFE) form, Eqs. 54-56.
 ///
 /// `sigma` and `length` hold the element's stress [Pa] and length [m] at `a` and are advanced to
@@ -47,36 +61,28 @@ pub fn tension_total(length: f64, l0: f64, ea: f64) -> f64 {
 /// rebuilt from the current strain, so re-tensioning after slack is exact and round-off cannot
 /// accumulate across slack phases. Repeating the call at the same `length_b` changes nothing.
 #[inline(always)]
-pub fn path_unit(
-    sigma: &mut f64,
-    length: &mut f64,
-    length_b: f64,
-    l0: f64,
-    e_mod: f64,
-    area: f64,
-    measure: StrainMeasure,
-) -> f64 {
+pub fn path_unit(sigma: &mut f64, length: &mut f64, length_b: f64, s: &AxialSection) -> f64 {
     let dl = length_b - *length;
-    let divisor = match measure {
-        StrainMeasure::Engineering => l0,
-        StrainMeasure::Logarithmic => *length,
+    let inv_divisor = match s.measure {
+        StrainMeasure::Engineering => s.inv_l0,
+        StrainMeasure::Logarithmic => 1.0 / *length,
     };
     *length = length_b;
-    if length_b > l0 {
-        *sigma += e_mod * dl / divisor;
-        *sigma * area
+    if length_b > s.l0 {
+        *sigma += s.e_mod * dl * inv_divisor;
+        *sigma * s.area
     } else {
-        *sigma = stress_total(length_b, l0, e_mod, measure);
+        *sigma = stress_total(length_b, s.l0, s.e_mod, s.measure);
         0.0
     }
 }
 
 /// Axial strain-rate damping force along the element [N] (positive pulls the ends together like
 /// tension): `BA (d eps / dt)` with `d eps / dt = e . (v_b - v_a) / l0`. It acts whether or not the
-/// element is slack, as in MoorDyn.
+/// element is slack, as in MoorDyn. `inv_l0` is `1 / l0`.
 #[inline(always)]
-pub fn axial_damping(ba: f64, e: V3, v_a: V3, v_b: V3, l0: f64) -> f64 {
-    ba * e.dot(v_b - v_a) / l0
+pub fn axial_damping(ba: f64, e: V3, v_a: V3, v_b: V3, inv_l0: f64) -> f64 {
+    ba * e.dot(v_b - v_a) * inv_l0
 }
 
 /// Resolves a BA input [N s]: a negative value is a fraction of a segment's critical damping,
@@ -107,9 +113,16 @@ mod tests {
         let e_mod = EA / a;
         let mut length = history[0];
         let mut sigma = stress_total(length, l0, e_mod, measure);
+        let s = AxialSection {
+            l0,
+            inv_l0: 1.0 / l0,
+            e_mod,
+            area: a,
+            measure,
+        };
         history
             .iter()
-            .map(|&l| path_unit(&mut sigma, &mut length, l, l0, e_mod, a, measure))
+            .map(|&l| path_unit(&mut sigma, &mut length, l, &s))
             .collect()
     }
 
@@ -181,10 +194,10 @@ mod tests {
     fn axial_damping_opposes_stretching_rate() {
         let e = V3::new(0.0, 0.6, 0.8);
         // End b moves away from a along e at 0.5 m/s: strain rate 0.5 / l0.
-        let f = axial_damping(2.0e6, e, V3::ZERO, e * 0.5, 25.0);
+        let f = axial_damping(2.0e6, e, V3::ZERO, e * 0.5, 1.0 / 25.0);
         assert!((f - 2.0e6 * 0.5 / 25.0).abs() < 1e-9);
         // Motion normal to the element does not strain it.
         let n = V3::new(1.0, 0.0, 0.0);
-        assert_eq!(axial_damping(2.0e6, e, V3::ZERO, n, 25.0), 0.0);
+        assert_eq!(axial_damping(2.0e6, e, V3::ZERO, n, 1.0 / 25.0), 0.0);
     }
 }

@@ -1,10 +1,17 @@
 //! Explicit central-difference update of a node (method.md section 1, Eqs. 69-71). CPU twin of
 //! `shaders/update.wgsl`.
 //!
-//! Eq. 71, `x+ = M1^-1 (2 h^2 F + M2 x - M3 x-)`, is evaluated in its algebraically identical
-//! increment form `x+ = x + M1^-1 (2 h^2 F + M3 (x - x-))` (M2 - M1 = M3), which keeps the
-//! millimetre increments of a node hundreds of metres from the origin free of cancellation (and is
-//! the form the f32 GPU path needs).
+//! Eq. 71, `x+ = M1^-1 (2 h^2 F + M2 x - M3 x-)`, is evaluated in an algebraically identical
+//! increment form. With `d- = x - x-`, `M2 - M1 = M3` gives `x+ = x + M1^-1 (2 h^2 F + M3 d-)`, and
+//! `M3 = M1 - 2 xi h M I` turns that into
+//!
+//! ```text
+//! x+ = x + d- + M1^-1 (2 h^2 F - 2 xi h M d-)
+//! ```
+//!
+//! which needs one 3x3 solve and no product with the added mass, and keeps the millimetre
+//! increments of a node hundreds of metres from the origin free of cancellation (the form the f32
+//! GPU path needs too).
 
 use crate::vec3::{Sym3, V3};
 
@@ -15,7 +22,6 @@ use crate::vec3::{Sym3, V3};
 pub fn central_difference(x: V3, x_prev: V3, force: V3, mass: f64, added: Sym3, xi: f64, h: f64) -> V3 {
     let d_prev = x - x_prev;
     let m_diag1 = (2.0 + xi * h) * mass;
-    let m_diag3 = (2.0 - xi * h) * mass;
     let m1 = Sym3 {
         xx: m_diag1 + 2.0 * added.xx,
         yy: m_diag1 + 2.0 * added.yy,
@@ -24,8 +30,8 @@ pub fn central_difference(x: V3, x_prev: V3, force: V3, mass: f64, added: Sym3, 
         xz: 2.0 * added.xz,
         yz: 2.0 * added.yz,
     };
-    let rhs = force * (2.0 * h * h) + d_prev * m_diag3 + added.mul_vec(d_prev) * 2.0;
-    x + m1.solve(rhs)
+    let rhs = force * (2.0 * h * h) - d_prev * (2.0 * xi * h * mass);
+    x + d_prev + m1.solve(rhs)
 }
 
 #[cfg(test)]
