@@ -32,11 +32,11 @@ How to run
 MoorDyn is only a comparison peer for this benchmark script. It is never a dependency of the
 vfmoor crate (nothing in Cargo.toml, the library, the binary or the tests needs it).
 
-Coupling velocity: by default the velocity passed to ``moordyn.Step`` is the analytic derivative
-A w cos(w t). MoorDyn moves a coupled point as x + v*tau inside a coupling step, so with the
-analytic velocity the prescribed path jumps by about A w^2 dtC^2 / 2 (1e-4 m) at each coupling
-step; ``--velocity secant`` passes (x(t+dtC) - x(t)) / dtC instead, which makes the path
-continuous and reproduces shared/validation/oc3/moordyn_case_b_T10_A5.csv to within its rounding.
+Coupling velocity: by default (``--velocity secant``) the velocity passed to ``moordyn.Step`` is
+(x(t+dtC) - x(t)) / dtC, so MoorDyn moves each fairlead along the straight line between the
+coupling-step positions, as vfmoor does (method.md section 3); this reproduces
+shared/validation/oc3/moordyn_case_b_T10_A5.csv to its rounding. With ``--velocity analytic``
+the prescribed path jumps by about A w^2 dtC^2 / 2 (1e-4 m) at each coupling step.
 """
 
 from __future__ import annotations
@@ -148,7 +148,7 @@ def parse_args(argv):
     p.add_argument("--repeat", type=int, default=3,
                    help="run MoorDyn N times and report the best times (default 3)")
     p.add_argument("--json", type=Path, default=None, help="also write all numbers to this JSON file")
-    p.add_argument("--velocity", choices=("analytic", "secant"), default="analytic",
+    p.add_argument("--velocity", choices=("analytic", "secant"), default="secant",
                    help="coupled-point velocity given to moordyn.Step: analytic derivative "
                         "(default) or secant (x(t+dtC)-x(t))/dtC")
     p.add_argument("--verbose", action="store_true",

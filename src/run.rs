@@ -88,32 +88,29 @@ pub fn run(case: &Case, opts: &RunOptions) -> Result<RunReport, Error> {
     let progress = opts.progress && std::io::stderr().is_terminal();
     let t_loop = Instant::now();
     let mut last_report = t_loop;
-    let mut failure = None;
-    let mut steps_done = 0usize;
-    for n in 0..n_steps {
-        let t0 = n as f64 * case.dt;
-        let t1 = (n + 1) as f64 * case.dt;
-        dofs = case.motion.dofs_at(t1);
-        fairleads(case, &Pose::from_dofs_deg(dofs), &mut to);
-        if let Err(e) = backend.step(t0, &from, &to) {
-            failure = Some(e);
-            break;
+    // The loop runs on a rayon worker so that the backend's per-step fork-join stays inside the
+    // pool: injected from a foreign thread, each step pays a wake-up that costs more than the work.
+    let (failure, steps_done) = rayon::scope(|_| -> Result<(Option<Error>, usize), Error> {
+        for n in 0..n_steps {
+            let t0 = n as f64 * case.dt;
+            let t1 = (n + 1) as f64 * case.dt;
+            dofs = case.motion.dofs_at(t1);
+            fairleads(case, &Pose::from_dofs_deg(dofs), &mut to);
+            if let Err(e) = backend.step(t0, &from, &to) {
+                return Ok((Some(e), n));
+            }
+            std::mem::swap(&mut from, &mut to);
+            if (n + 1) % case.output_every == 0 {
+                fill_row(&mut row, backend.end_forces(), dofs);
+                writer.write(t1, &row)?;
+            }
+            if progress && last_report.elapsed().as_secs_f64() > 1.0 {
+                last_report = Instant::now();
+                eprint!("\r  t = {t1:.1} / {:.1} s ({:.0} % done)", case.duration, 100.0 * t1 / case.duration);
+            }
         }
-        steps_done += 1;
-        std::mem::swap(&mut from, &mut to);
-        if (n + 1) % case.output_every == 0 {
-            fill_row(&mut row, backend.end_forces(), dofs);
-            writer.write(t1, &row)?;
-        }
-        if progress && last_report.elapsed().as_secs_f64() > 1.0 {
-            last_report = Instant::now();
-            eprint!(
-                "\r  t = {t1:.1} / {:.1} s ({:.0} % done)",
-                case.duration,
-                100.0 * t1 / case.duration
-            );
-        }
-    }
+        Ok((None, n_steps))
+    })?;
     if progress {
         eprintln!();
     }
