@@ -1,22 +1,59 @@
-//! Throughput of the time loop: node-steps per second and the real-time factor, for batches of
-//! realizations on a chosen number of threads (`vfmoor bench`, `benches/line_step.rs`).
+//! Throughput of the time loop (`vfmoor bench`, `benches/line_step.rs`): node-steps per second,
+//! the real-time factor and realization-seconds per wall second, for batches of realizations on
+//! the CPU (per thread count) and the GPU (per precision), side by side in one run, with the GPU's
+//! time split into upload, stepping, readback and host work.
 
 use crate::backend::LineBackend;
+use crate::case::spec::BackendChoice;
 use crate::case::Case;
+use crate::gpu::backend::{GpuBackend, GpuOptions, GpuTimings, Kernel};
+use crate::gpu::{GpuContext, Precision};
+use crate::line::state::BatchState;
 use crate::motion::Pose;
 use crate::run::{cpu_backend, fairleads, initial_statics};
-use crate::statics::Statics;
 use crate::vec3::V3;
 use crate::Error;
 use serde::Serialize;
+use std::sync::Arc;
 use std::time::Instant;
+
+/// How long each measurement runs: at least `min_steps` coupling steps, then until `min_wall`
+/// seconds of wall time or `max_simulated` simulated seconds, whichever comes first.
+#[derive(Clone, Copy, Debug)]
+pub struct BenchLength {
+    pub min_steps: usize,
+    pub min_wall: f64,
+    pub max_simulated: f64,
+}
+
+impl Default for BenchLength {
+    fn default() -> Self {
+        BenchLength {
+            min_steps: 20,
+            min_wall: 1.0,
+            max_simulated: 60.0,
+        }
+    }
+}
+
+/// Share of GPU wall time per phase [%].
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct Shares {
+    pub upload: f64,
+    pub gpu: f64,
+    pub readback: f64,
+    pub host: f64,
+}
 
 /// One measured configuration.
 #[derive(Clone, Debug, Serialize)]
 pub struct BenchRow {
     pub backend: String,
+    pub precision: String,
+    pub kernel: String,
     pub realizations: usize,
     pub threads: usize,
+    pub substeps: usize,
     pub simulated_seconds: f64,
     pub wall_seconds: f64,
     /// Node updates per wall second over the whole batch.
@@ -25,75 +62,197 @@ pub struct BenchRow {
     pub real_time_factor: f64,
     /// Simulated seconds summed over the batch per wall second.
     pub realization_seconds_per_wall_second: f64,
+    /// GPU node-steps/s over the CPU's (most threads, same batch) in this run.
+    pub gpu_over_cpu: Option<f64>,
+    /// GPU time split, from a profiled pass that waits between stepping and readback.
+    pub shares: Option<Shares>,
 }
 
-/// Steps `realizations` copies of the case through `duration` simulated seconds of its motion on
-/// the current rayon pool and times the stepping loop alone.
-pub fn measure(case: &Case, st: &Statics, realizations: usize, duration: f64) -> Result<BenchRow, Error> {
-    let mut backend = cpu_backend(case, st, realizations);
+/// Steps `backend` through the case's motion (every realization the same) for `len`.
+pub fn measure(case: &Case, backend: &mut dyn LineBackend, len: BenchLength) -> Result<(usize, f64), Error> {
     let n_lines = case.system.lines.len();
-    let n_steps = (duration / case.dt).round().max(1.0) as usize;
-    let (mut from, mut to) = (
-        vec![V3::ZERO; n_lines * realizations],
-        vec![V3::ZERO; n_lines * realizations],
-    );
+    let r = backend.realizations();
+    let (mut from, mut to) = (vec![V3::ZERO; n_lines * r], vec![V3::ZERO; n_lines * r]);
     let mut one = vec![V3::ZERO; n_lines];
     fairleads(case, &case.motion.pose_at(0.0), &mut one);
-    for c in from.chunks_mut(n_lines) {
-        c.copy_from_slice(&one);
-    }
+    from.chunks_mut(n_lines).for_each(|c| c.copy_from_slice(&one));
     let start = Instant::now();
-    for n in 0..n_steps {
+    let mut n = 0usize;
+    loop {
         let t0 = n as f64 * case.dt;
         fairleads(case, &Pose::from_dofs_deg(case.motion.dofs_at(t0 + case.dt)), &mut one);
-        for c in to.chunks_mut(n_lines) {
-            c.copy_from_slice(&one);
-        }
+        to.chunks_mut(n_lines).for_each(|c| c.copy_from_slice(&one));
         backend.step(t0, &from, &to)?;
         std::mem::swap(&mut from, &mut to);
+        n += 1;
+        let wall = start.elapsed().as_secs_f64();
+        if n >= len.min_steps && (wall >= len.min_wall || n as f64 * case.dt >= len.max_simulated) {
+            return Ok((n, wall));
+        }
     }
-    let wall = start.elapsed().as_secs_f64();
+}
+
+fn row(
+    case: &Case,
+    backend: &dyn LineBackend,
+    precision: &str,
+    kernel: &str,
+    threads: usize,
+    steps: usize,
+    wall: f64,
+) -> BenchRow {
+    let r = backend.realizations();
     let (_, k) = backend.mooring_step();
-    let simulated = n_steps as f64 * case.dt;
-    let node_steps = (n_steps * k * case.system.nodes_per_realization() * realizations) as f64;
-    Ok(BenchRow {
+    let simulated = steps as f64 * case.dt;
+    let node_steps = (steps * k * case.system.nodes_per_realization() * r) as f64;
+    BenchRow {
         backend: backend.description(),
-        realizations,
-        threads: rayon::current_num_threads(),
+        precision: precision.into(),
+        kernel: kernel.into(),
+        realizations: r,
+        threads,
+        substeps: k,
         simulated_seconds: simulated,
         wall_seconds: wall,
         node_steps_per_second: node_steps / wall,
         real_time_factor: simulated / wall,
-        realization_seconds_per_wall_second: simulated * realizations as f64 / wall,
-    })
+        realization_seconds_per_wall_second: simulated * r as f64 / wall,
+        gpu_over_cpu: None,
+        shares: None,
+    }
 }
 
-/// Measures every (threads, realizations) pair, each on its own rayon pool, `repeat` times, and
-/// keeps the fastest of the repeats (the machine's noise only ever slows a run down).
-pub fn sweep(
-    case: &Case,
-    realizations: &[usize],
-    threads: &[usize],
-    duration: f64,
-    repeat: usize,
-) -> Result<Vec<BenchRow>, Error> {
+/// What to measure.
+#[derive(Clone, Debug)]
+pub struct BenchPlan {
+    pub backends: Vec<BackendChoice>,
+    pub precisions: Vec<Precision>,
+    pub realizations: Vec<usize>,
+    pub threads: Vec<usize>,
+    /// Repeats per configuration; the fastest is kept (noise only slows a run down).
+    pub repeat: usize,
+    pub length: BenchLength,
+    /// GPU kernel (default: the backend's choice).
+    pub kernel: Option<Kernel>,
+}
+
+fn best<T>(repeat: usize, mut f: impl FnMut() -> Result<(T, f64), Error>) -> Result<(T, f64), Error> {
+    let mut out: Option<(T, f64)> = None;
+    for _ in 0..repeat.max(1) {
+        let r = f()?;
+        if out.as_ref().is_none_or(|o| r.1 < o.1) {
+            out = Some(r);
+        }
+    }
+    out.ok_or_else(|| Error::Statics("no measurement".into()))
+}
+
+/// Runs the plan; CPU rows first, then GPU rows with their ratio to the CPU.
+pub fn sweep(case: &Case, plan: &BenchPlan) -> Result<Vec<BenchRow>, Error> {
     let st = initial_statics(case)?;
     let mut rows = Vec::new();
-    for &t in threads {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(t)
-            .build()
-            .map_err(|e| Error::input("--threads", "threads", e.to_string(), "give a positive thread count"))?;
-        for &r in realizations {
-            let mut best: Option<BenchRow> = None;
-            for _ in 0..repeat.max(1) {
-                let row = pool.install(|| measure(case, &st, r, duration))?;
-                if best.as_ref().is_none_or(|b| row.wall_seconds < b.wall_seconds) {
-                    best = Some(row);
-                }
+    if plan.backends.contains(&BackendChoice::Cpu) {
+        for &t in &plan.threads {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(t)
+                .build()
+                .map_err(|e| Error::input("--threads", "threads", e.to_string(), "give a positive thread count"))?;
+            for &r in &plan.realizations {
+                let (steps, wall) = pool.install(|| {
+                    best(plan.repeat, || {
+                        let mut b = cpu_backend(case, &st, r);
+                        measure(case, &mut b, plan.length)
+                    })
+                })?;
+                let b = pool.install(|| cpu_backend(case, &st, r));
+                rows.push(row(case, &b, "f64", "-", t, steps, wall));
             }
-            rows.extend(best);
+        }
+    }
+    if plan.backends.contains(&BackendChoice::Gpu) {
+        let ctx = Arc::new(GpuContext::new(true)?);
+        for &p in &plan.precisions {
+            if p == Precision::F64 && !ctx.adapter.shader_f64 {
+                eprintln!("bench: {} has no f64; skipping the f64 GPU rows", ctx.adapter.name);
+                continue;
+            }
+            for &r in &plan.realizations {
+                let make = |profile: bool| -> Result<GpuBackend, Error> {
+                    let state = BatchState::at_rest(&case.system, &st.positions, r);
+                    let opts = GpuOptions {
+                        precision: p,
+                        kernel: plan.kernel,
+                        profile,
+                        ..Default::default()
+                    };
+                    GpuBackend::new(
+                        ctx.clone(),
+                        case.system.clone(),
+                        &state,
+                        case.water,
+                        case.mooring.h,
+                        case.mooring.substeps,
+                        opts,
+                    )
+                };
+                let (steps, wall) = best(plan.repeat, || {
+                    let mut b = make(false)?;
+                    measure(case, &mut b, plan.length)
+                })?;
+                let mut b = make(true)?;
+                measure(case, &mut b, plan.length)?;
+                let t: GpuTimings = b.timings;
+                let total = t.upload + t.gpu + t.readback + t.host;
+                let mut rw = row(case, &b, &p.to_string(), &format!("{:?}", b.kernel()), 0, steps, wall);
+                if total > 0.0 {
+                    rw.shares = Some(Shares {
+                        upload: 100.0 * t.upload / total,
+                        gpu: 100.0 * t.gpu / total,
+                        readback: 100.0 * t.readback / total,
+                        host: 100.0 * t.host / total,
+                    });
+                }
+                let cpu = rows
+                    .iter()
+                    .filter(|c| c.precision == "f64" && c.kernel == "-" && c.realizations == r)
+                    .max_by_key(|c| c.threads);
+                rw.gpu_over_cpu = cpu.map(|c| rw.node_steps_per_second / c.node_steps_per_second);
+                rows.push(rw);
+            }
         }
     }
     Ok(rows)
+}
+
+/// The Markdown table `vfmoor bench` prints.
+pub fn table(rows: &[BenchRow]) -> String {
+    use std::fmt::Write;
+    let mut s = String::from(
+        "| backend | realizations | threads | node-steps/s | real-time factor | realization-s per wall s | GPU/CPU | upload % | GPU % | readback % | host % |\n\
+         |---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
+    );
+    for r in rows {
+        let opt = |v: Option<f64>, d: usize| v.map(|x| format!("{x:.d$}")).unwrap_or_else(|| "-".into());
+        let sh = r.shares;
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {:.3e} | {:.1} | {:.0} | {} | {} | {} | {} | {} |",
+            r.backend,
+            r.realizations,
+            if r.threads == 0 {
+                "-".to_string()
+            } else {
+                r.threads.to_string()
+            },
+            r.node_steps_per_second,
+            r.real_time_factor,
+            r.realization_seconds_per_wall_second,
+            opt(r.gpu_over_cpu, 2),
+            opt(sh.map(|x| x.upload), 1),
+            opt(sh.map(|x| x.gpu), 1),
+            opt(sh.map(|x| x.readback), 1),
+            opt(sh.map(|x| x.host), 1),
+        );
+    }
+    s
 }

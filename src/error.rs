@@ -34,6 +34,10 @@ pub enum Error {
         source: std::io::Error,
     },
 
+    /// The GPU backend could not start or failed.
+    #[error("gpu: {problem}\n  fix: {fix}")]
+    Gpu { problem: String, fix: String },
+
     /// The static solution could not be found.
     #[error("statics: {0}\n  fix: check the line's inputs (length, EA, coefficients) or raise `statics.max_time`")]
     Statics(String),

@@ -16,6 +16,7 @@ pub mod backend;
 pub mod bench;
 pub mod case;
 pub mod error;
+pub mod gpu;
 pub mod kinematics;
 pub mod line;
 pub mod motion;

@@ -3,7 +3,11 @@
 use anyhow::{bail, Context, Result};
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
+use vfmoor::bench::{BenchLength, BenchPlan};
+use vfmoor::case::spec::BackendChoice;
 use vfmoor::case::Case;
+use vfmoor::gpu::backend::Kernel;
+use vfmoor::gpu::Precision;
 use vfmoor::motion::Pose;
 use vfmoor::run::{run, RunOptions};
 
@@ -48,30 +52,50 @@ enum Cmd {
         /// Start of the `steady` statistics window [s].
         #[arg(long, default_value_t = 0.0)]
         stats_from: f64,
+        /// Line backend: auto (a real GPU if present, else cpu), cpu, or gpu (any adapter,
+        /// software Vulkan included). Default: the case's `simulation.backend`.
+        #[arg(long)]
+        backend: Option<BackendChoice>,
+        /// GPU precision, f32 or f64. Default: the case's `simulation.precision`.
+        #[arg(long)]
+        precision: Option<Precision>,
         #[arg(long = "set", value_name = "KEY=VALUE")]
         sets: Vec<String>,
         /// No progress output.
         #[arg(long)]
         quiet: bool,
     },
-    /// Measure throughput: node-steps per second and real-time factor of the case's time loop for
-    /// each number of realizations and threads.
+    /// Measure throughput: node-steps per second, real-time factor and realization-seconds per
+    /// wall second for each backend, precision, batch size and thread count, side by side, with
+    /// the GPU/CPU ratio and the GPU's time split into upload, stepping, readback and host work.
     Bench {
         /// Case file (default cases/oc3_mooring.toml: OC3 case (b)).
         #[arg(default_value = "cases/oc3_mooring.toml")]
         case: PathBuf,
-        /// Simulated seconds per measurement.
-        #[arg(long, default_value_t = 60.0)]
-        duration: f64,
+        /// Comma-separated backends: cpu, gpu.
+        #[arg(long, default_value = "cpu", value_delimiter = ',')]
+        backend: Vec<BackendChoice>,
+        /// Comma-separated GPU precisions.
+        #[arg(long, default_value = "f64", value_delimiter = ',')]
+        precision: Vec<Precision>,
         /// Comma-separated batch sizes.
         #[arg(long, default_value = "1", value_delimiter = ',')]
         realizations: Vec<usize>,
-        /// Comma-separated thread counts (default: 1 and all cores).
+        /// Comma-separated CPU thread counts (default: 1 and all cores).
         #[arg(long, value_delimiter = ',')]
         threads: Vec<usize>,
+        /// Each measurement runs at least this wall time [s] (and 20 coupling steps)...
+        #[arg(long, default_value_t = 1.0)]
+        min_wall: f64,
+        /// ...unless it reaches this many simulated seconds first.
+        #[arg(long, default_value_t = 60.0)]
+        duration: f64,
         /// Repeats per configuration; the fastest is reported.
         #[arg(long, default_value_t = 3)]
         repeat: usize,
+        /// GPU kernel: workgroup or two-pass (default: workgroup where the lines fit).
+        #[arg(long)]
+        kernel: Option<String>,
         /// Print JSON rows instead of a table.
         #[arg(long)]
         json: bool,
@@ -130,26 +154,29 @@ fn real_main() -> Result<()> {
             case,
             out,
             stats_from,
+            backend,
+            precision,
             sets,
             quiet,
         } => {
             let c = Case::load(&case, &sets)?;
-            let rep = run(
-                &c,
-                &RunOptions {
-                    out_dir: out.clone(),
-                    stats_from,
-                    progress: !quiet,
-                },
-            )?;
+            let opts = RunOptions {
+                out_dir: out.clone(),
+                stats_from,
+                progress: !quiet,
+                backend,
+                precision,
+            };
+            let rep = run(&c, &opts)?;
             let r = &rep.summary["run"];
             println!(
-                "{}: {} s simulated in {:.2} s ({:.0}x real time, {:.3e} node-steps/s, mooring step {:.4} ms x {} per coupling step)",
+                "{}: {} s simulated in {:.2} s ({:.0}x real time, {:.3e} node-steps/s, {}, mooring step {:.4} ms x {} per coupling step)",
                 case.display(),
                 r["simulated_seconds"],
                 r["wall_seconds"].as_f64().unwrap_or(0.0),
                 r["real_time_factor"].as_f64().unwrap_or(0.0),
                 r["node_steps_per_second"].as_f64().unwrap_or(0.0),
+                r["backend"].as_str().unwrap_or(""),
                 1e3 * r["mooring_dt"].as_f64().unwrap_or(0.0),
                 r["substeps"]
             );
@@ -159,11 +186,12 @@ fn real_main() -> Result<()> {
                 .flatten()
                 .filter(|(n, _)| n.starts_with("FairTen"))
             {
+                let kn = |k: &str| s[k].as_f64().unwrap_or(0.0) / 1e3;
                 println!(
                     "  {name}: min {:.1} kN, max {:.1} kN, mean {:.1} kN",
-                    s["min"].as_f64().unwrap_or(0.0) / 1e3,
-                    s["max"].as_f64().unwrap_or(0.0) / 1e3,
-                    s["mean"].as_f64().unwrap_or(0.0) / 1e3
+                    kn("min"),
+                    kn("max"),
+                    kn("mean")
                 );
             }
             println!(
@@ -174,10 +202,14 @@ fn real_main() -> Result<()> {
         }
         Cmd::Bench {
             case,
-            duration,
+            backend,
+            precision,
             realizations,
             threads,
+            min_wall,
+            duration,
             repeat,
+            kernel,
             json,
             sets,
         } => {
@@ -192,7 +224,26 @@ fn real_main() -> Result<()> {
             } else {
                 threads
             };
-            let rows = vfmoor::bench::sweep(&c, &realizations, &threads, duration, repeat)?;
+            let kernel = match kernel.as_deref() {
+                None => None,
+                Some("workgroup") => Some(Kernel::Workgroup),
+                Some("two-pass") => Some(Kernel::TwoPass),
+                Some(k) => bail!("--kernel `{k}`: use workgroup or two-pass"),
+            };
+            let plan = BenchPlan {
+                backends: backend,
+                precisions: precision,
+                realizations,
+                threads,
+                repeat,
+                length: BenchLength {
+                    min_steps: 20,
+                    min_wall,
+                    max_simulated: duration,
+                },
+                kernel,
+            };
+            let rows = vfmoor::bench::sweep(&c, &plan)?;
             if json {
                 println!("{}", serde_json::to_string_pretty(&rows)?);
             } else {
@@ -204,21 +255,7 @@ fn real_main() -> Result<()> {
                     c.mooring.substeps,
                     c.dt
                 );
-                println!(
-                    "| backend | realizations | threads | node-steps/s | real-time factor | realization-s per wall s |"
-                );
-                println!("|---|---:|---:|---:|---:|---:|");
-                for r in rows {
-                    println!(
-                        "| {} | {} | {} | {:.3e} | {:.0} | {:.0} |",
-                        r.backend,
-                        r.realizations,
-                        r.threads,
-                        r.node_steps_per_second,
-                        r.real_time_factor,
-                        r.realization_seconds_per_wall_second
-                    );
-                }
+                print!("{}", vfmoor::bench::table(&rows));
             }
         }
     }

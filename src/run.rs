@@ -4,7 +4,10 @@
 
 use crate::backend::cpu::CpuBackend;
 use crate::backend::LineBackend;
+use crate::case::spec::BackendChoice;
 use crate::case::Case;
+use crate::gpu::backend::{GpuBackend, GpuOptions};
+use crate::gpu::{AdapterSummary, GpuContext, Precision};
 use crate::line::state::BatchState;
 use crate::motion::Pose;
 use crate::output::{channel_names, write_atomic, SeriesWriter};
@@ -14,6 +17,7 @@ use crate::Error;
 use serde_json::json;
 use std::io::IsTerminal;
 use std::path::PathBuf;
+use std::sync::Arc;
 use std::time::Instant;
 
 /// Options of `vfmoor run`.
@@ -25,6 +29,104 @@ pub struct RunOptions {
     pub stats_from: f64,
     /// Show progress on stderr (only when it is a terminal).
     pub progress: bool,
+    /// Backend and precision (default: the case file's).
+    pub backend: Option<BackendChoice>,
+    pub precision: Option<Precision>,
+}
+
+impl RunOptions {
+    /// Output to `out_dir`, statistics from `stats_from`, no progress, the case's backend.
+    pub fn new(out_dir: impl Into<PathBuf>, stats_from: f64) -> RunOptions {
+        RunOptions {
+            out_dir: out_dir.into(),
+            stats_from,
+            progress: false,
+            backend: None,
+            precision: None,
+        }
+    }
+}
+
+/// A backend request resolved against the machine.
+pub struct Selected {
+    pub backend: Box<dyn LineBackend>,
+    /// The adapter, when a GPU backend was chosen.
+    pub adapter: Option<AdapterSummary>,
+    pub precision: Precision,
+    /// Why `auto` fell back to the CPU, if it did.
+    pub note: Option<String>,
+}
+
+/// Makes the line backend for `realizations` copies of the case's static state. `auto` takes a
+/// real GPU when one is present and the CPU path otherwise (a software adapter is slower than
+/// the CPU path, so only `gpu` uses one).
+pub fn select_backend(
+    case: &Case,
+    st: &Statics,
+    realizations: usize,
+    choice: BackendChoice,
+    precision: Precision,
+    ctx: Option<Arc<GpuContext>>,
+) -> Result<Selected, Error> {
+    let cpu = |note: Option<String>| {
+        Ok(Selected {
+            backend: Box::new(cpu_backend(case, st, realizations)),
+            adapter: None,
+            precision: Precision::F64,
+            note,
+        })
+    };
+    let ctx = match (choice, ctx) {
+        (BackendChoice::Cpu, _) => {
+            if precision == Precision::F32 {
+                return Err(Error::input(
+                    &case.path,
+                    "simulation.precision",
+                    "f32 applies to the GPU backend only; the CPU path is f64",
+                    "use --precision f64 with --backend cpu",
+                ));
+            }
+            return cpu(None);
+        }
+        (_, Some(c)) => c,
+        (BackendChoice::Gpu, None) => Arc::new(GpuContext::new(true)?),
+        (BackendChoice::Auto, None) => match GpuContext::new(false) {
+            Ok(c) => Arc::new(c),
+            Err(e) => {
+                return cpu(Some(format!(
+                    "backend auto: no real GPU, using the CPU path ({})",
+                    e.to_string().lines().next().unwrap_or("")
+                )))
+            }
+        },
+    };
+    if choice == BackendChoice::Auto && precision == Precision::F64 && !ctx.adapter.shader_f64 {
+        return cpu(Some(format!(
+            "backend auto: {} has no f64, using the CPU path (or ask for --precision f32)",
+            ctx.adapter.name
+        )));
+    }
+    let state = BatchState::at_rest(&case.system, &st.positions, realizations);
+    let opts = GpuOptions {
+        precision,
+        ..Default::default()
+    };
+    let adapter = ctx.adapter.clone();
+    let b = GpuBackend::new(
+        ctx,
+        case.system.clone(),
+        &state,
+        case.water,
+        case.mooring.h,
+        case.mooring.substeps,
+        opts,
+    )?;
+    Ok(Selected {
+        backend: Box::new(b),
+        adapter: Some(adapter),
+        precision,
+        note: None,
+    })
 }
 
 /// What a finished run reports.
@@ -75,7 +177,21 @@ pub fn run(case: &Case, opts: &RunOptions) -> Result<RunReport, Error> {
             );
         }
     }
-    let mut backend = cpu_backend(case, &st, 1);
+    let sel = select_backend(
+        case,
+        &st,
+        1,
+        opts.backend.unwrap_or(case.spec.simulation.backend),
+        opts.precision.unwrap_or(case.spec.simulation.precision),
+        None,
+    )?;
+    if let Some(n) = &sel.note {
+        eprintln!("{n}");
+    }
+    if let Some(a) = &sel.adapter {
+        eprintln!("gpu adapter: {a}");
+    }
+    let mut backend = sel.backend;
     let n_lines = case.system.lines.len();
     let mut writer = SeriesWriter::create(&ts_path, channel_names(n_lines), opts.stats_from)?;
     let mut row = vec![0.0; writer.names.len()];
@@ -106,7 +222,11 @@ pub fn run(case: &Case, opts: &RunOptions) -> Result<RunReport, Error> {
             }
             if progress && last_report.elapsed().as_secs_f64() > 1.0 {
                 last_report = Instant::now();
-                eprint!("\r  t = {t1:.1} / {:.1} s ({:.0} % done)", case.duration, 100.0 * t1 / case.duration);
+                eprint!(
+                    "\r  t = {t1:.1} / {:.1} s ({:.0} % done)",
+                    case.duration,
+                    100.0 * t1 / case.duration
+                );
             }
         }
         Ok((None, n_steps))
@@ -128,6 +248,8 @@ pub fn run(case: &Case, opts: &RunOptions) -> Result<RunReport, Error> {
         "run": {
             "version": env!("CARGO_PKG_VERSION"),
             "backend": backend.description(),
+            "precision": sel.precision.to_string(),
+            "adapter": sel.adapter,
             "status": if failure.is_some() { "failed" } else { "completed" },
             "steps": steps_done,
             "dt": case.dt,

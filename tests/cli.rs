@@ -76,6 +76,8 @@ fn run_writes_streamed_csv_and_summary_with_overrides() {
         out.to_str().unwrap(),
         "--stats-from",
         "2",
+        "--backend",
+        "cpu",
         "--set",
         "simulation.duration=5",
         "--set",
@@ -148,6 +150,8 @@ fn non_finite_run_names_line_node_and_time_and_keeps_the_output() {
         "cases/oc3_mooring.toml",
         "--out",
         out.to_str().unwrap(),
+        "--backend",
+        "cpu",
         "--set",
         "line_types.0.cd_normal=1e4",
         "--set",
@@ -199,9 +203,8 @@ fn motion_table_reproduces_the_sinusoid() {
     let a = vfmoor::case::Case::load(&case_path, &sets).unwrap();
     let b = case("oc3_mooring.toml", &["simulation.duration=20"]);
     let opts = |d: &str| vfmoor::run::RunOptions {
-        out_dir: dir.path().join(d),
-        stats_from: 0.0,
-        progress: false,
+        backend: Some(vfmoor::case::spec::BackendChoice::Cpu),
+        ..vfmoor::run::RunOptions::new(dir.path().join(d), 0.0)
     };
     let ra = vfmoor::run::run(&a, &opts("a")).unwrap();
     let rb = vfmoor::run::run(&b, &opts("b")).unwrap();

@@ -6,6 +6,7 @@
 
 mod common;
 use common::*;
+use vfmoor::case::spec::BackendChoice;
 use vfmoor::run::{run, RunOptions};
 
 fn read_csv(path: &std::path::Path) -> (Vec<String>, Vec<Vec<f64>>) {
@@ -37,9 +38,8 @@ fn case_b_matches_moordyn() {
     let rep = run(
         &case,
         &RunOptions {
-            out_dir: dir.path().to_path_buf(),
-            stats_from: 50.0,
-            progress: false,
+            backend: Some(BackendChoice::Cpu),
+            ..RunOptions::new(dir.path(), 50.0)
         },
     )
     .unwrap();

@@ -8,7 +8,7 @@ use crate::line::MooringSystem;
 use crate::vec3::V3;
 
 /// A line solver over `realizations` copies of one [`MooringSystem`].
-pub trait LineBackend {
+pub trait LineBackend: Send {
     /// Short description for logs and `summary.json` (e.g. `cpu f64, 2 threads`).
     fn description(&self) -> String;
     /// The mooring system every realization shares.

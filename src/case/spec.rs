@@ -1,6 +1,7 @@
 //! The case file as written (TOML, serde): every key with its unit and default. Unknown keys are
 //! rejected. The names are a contract with users' scripts; add keys, never rename them.
 
+use crate::gpu::Precision;
 use crate::physics::internal_force::StrainMeasure;
 use serde::{Deserialize, Deserializer, Serialize};
 
@@ -40,6 +41,36 @@ pub struct SimulationSpec {
     /// law of MoorDyn and MoorPy) or "logarithmic" (the paper's form).
     #[serde(default)]
     pub strain: StrainMeasure,
+    /// Line backend: "auto" (default: a real GPU when present, else the CPU), "cpu" or "gpu"
+    /// (any adapter, software Vulkan included). `--backend` overrides it.
+    #[serde(default)]
+    pub backend: BackendChoice,
+    /// GPU precision: "f64" (default) or "f32". The CPU path is always f64. `--precision`
+    /// overrides it.
+    #[serde(default)]
+    pub precision: Precision,
+}
+
+/// Which line backend runs a case.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum BackendChoice {
+    #[default]
+    Auto,
+    Cpu,
+    Gpu,
+}
+
+impl std::str::FromStr for BackendChoice {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "auto" => Ok(BackendChoice::Auto),
+            "cpu" => Ok(BackendChoice::Cpu),
+            "gpu" => Ok(BackendChoice::Gpu),
+            _ => Err(format!("`{s}` is not a backend: use auto, cpu or gpu")),
+        }
+    }
 }
 
 fn default_dt() -> f64 {

@@ -20,7 +20,12 @@ use crate::vec3::{Sym3, V3};
 /// only, `h` the step [s]. Returns x^{n+1}.
 #[inline(always)]
 pub fn central_difference(x: V3, x_prev: V3, force: V3, mass: f64, added: Sym3, xi: f64, h: f64) -> V3 {
-    let d_prev = x - x_prev;
+    x + central_difference_increment(x - x_prev, force, mass, added, xi, h)
+}
+
+/// The increment `x^{n+1} - x^n` from `d_prev = x^n - x^{n-1}` (the form the GPU kernels store).
+#[inline(always)]
+pub fn central_difference_increment(d_prev: V3, force: V3, mass: f64, added: Sym3, xi: f64, h: f64) -> V3 {
     let m_diag1 = (2.0 + xi * h) * mass;
     let m1 = Sym3 {
         xx: m_diag1 + 2.0 * added.xx,
@@ -31,7 +36,7 @@ pub fn central_difference(x: V3, x_prev: V3, force: V3, mass: f64, added: Sym3, 
         yz: 2.0 * added.yz,
     };
     let rhs = force * (2.0 * h * h) - d_prev * (2.0 * xi * h * mass);
-    x + d_prev + m1.solve(rhs)
+    d_prev + m1.solve(rhs)
 }
 
 #[cfg(test)]

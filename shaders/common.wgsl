@@ -1,0 +1,90 @@
+// Layouts and helpers shared by every vfmoor kernel.
+//
+// The generated header before this file defines `real` (f32 or f64) and the constants shared with
+// Rust (src/gpu/shaders.rs): WG_SIZE, MAX_WG_NODES, MAX_LINES, FINITE_LIMIT.
+//
+// Host mirrors of every struct here live in src/gpu/layout.rs: keep the two in sync.
+
+// Per-line parameters (uniform array, one entry per line of a realization).
+struct LineReal {
+    // l0 [m], 1/l0 [1/m], E [Pa], A [m^2]
+    axial: vec4<real>,
+    // BA [N s], xi [1/s], node mass M_j [kg], wet weight w [N/m]
+    mass: vec4<real>,
+    // one node's share of one element: drag normal, drag tangential [kg/m], added normal, added tangential [kg]
+    hydro: vec4<real>,
+    // displaced mass share [kg], seabed contact area share [m^2], unused x2
+    extra: vec4<real>,
+}
+
+struct LineInfo {
+    node_offset: u32,
+    elem_offset: u32,
+    segments: u32,
+    _pad: u32,
+}
+
+struct Globals {
+    // h [s], 1/h [1/s], t0 [s] (start of the coupling step), unused
+    step: vec4<real>,
+    // uniform current [m/s], unused
+    current: vec4<real>,
+    // seabed stiffness [Pa/m], damping [Pa s/m], friction [-], friction velocity [m/s]
+    seabed: vec4<real>,
+    // seabed z [m], unused x3
+    seabed_z: vec4<real>,
+}
+
+struct Counts {
+    substeps: u32,
+    lines_per_realization: u32,
+    nodes_per_realization: u32,
+    elems_per_realization: u32,
+    line_instances: u32,
+    realizations: u32,
+    nodes_total: u32,
+    elems_total: u32,
+}
+
+// Symmetric 3x3 matrix: diagonal (xx, yy, zz) and off-diagonal (xy, xz, yz).
+struct Sym3 {
+    d: vec3<real>,
+    o: vec3<real>,
+}
+
+fn sym3_zero() -> Sym3 {
+    return Sym3(vec3<real>(0.0, 0.0, 0.0), vec3<real>(0.0, 0.0, 0.0));
+}
+
+// self + b e e^T
+fn sym3_add_outer(m: Sym3, b: real, e: vec3<real>) -> Sym3 {
+    return Sym3(m.d + b * e * e, m.o + b * vec3<real>(e.x * e.y, e.x * e.z, e.y * e.z));
+}
+
+// Solves m * x = r by the closed-form inverse (adjugate over determinant).
+fn sym3_solve(m: Sym3, r: vec3<real>) -> vec3<real> {
+    let xx = m.d.x;
+    let yy = m.d.y;
+    let zz = m.d.z;
+    let xy = m.o.x;
+    let xz = m.o.y;
+    let yz = m.o.z;
+    let c_xx = yy * zz - yz * yz;
+    let c_xy = xz * yz - xy * zz;
+    let c_xz = xy * yz - xz * yy;
+    let c_yy = xx * zz - xz * xz;
+    let c_yz = xy * xz - xx * yz;
+    let c_zz = xx * yy - xy * xy;
+    let inv_det = 1.0 / (xx * c_xx + xy * c_xy + xz * c_xz);
+    return vec3<real>(
+        (c_xx * r.x + c_xy * r.y + c_xz * r.z) * inv_det,
+        (c_xy * r.x + c_yy * r.y + c_yz * r.z) * inv_det,
+        (c_xz * r.x + c_yz * r.y + c_zz * r.z) * inv_det,
+    );
+}
+
+// True when every component is finite (and below FINITE_LIMIT): WGSL has no isnan, and a NaN
+// fails every comparison.
+fn finite3(v: vec3<real>) -> bool {
+    return all(abs(v) <= vec3<real>(FINITE_LIMIT, FINITE_LIMIT, FINITE_LIMIT));
+}

@@ -1,0 +1,33 @@
+// Morison drag, added mass and fluid inertia on a line node (method.md section 1, Eqs. 61-67).
+// CPU twin: src/physics/morison.rs. Each element gives half its force to each node, with the
+// relative velocity taken at the node and split along that element's axis.
+
+struct MorisonShare {
+    drag_normal: real,
+    drag_tangential: real,
+    added_normal: real,
+    added_tangential: real,
+    displaced: real,
+}
+
+fn morison_share(p: LineReal) -> MorisonShare {
+    return MorisonShare(p.hydro.x, p.hydro.y, p.hydro.z, p.hydro.w, p.extra.x);
+}
+
+fn drag_share(v_rel: vec3<real>, e: vec3<real>, c: MorisonShare) -> vec3<real> {
+    let vt_mag = dot(v_rel, e);
+    let v_t = e * vt_mag;
+    let v_n = v_rel - v_t;
+    return v_n * (c.drag_normal * sqrt(dot(v_n, v_n))) + v_t * (c.drag_tangential * abs(vt_mag));
+}
+
+fn add_added_mass_share(m: Sym3, e: vec3<real>, c: MorisonShare) -> Sym3 {
+    let out = Sym3(m.d + vec3<real>(c.added_normal, c.added_normal, c.added_normal), m.o);
+    return sym3_add_outer(out, c.added_tangential - c.added_normal, e);
+}
+
+fn fluid_inertia_share(a_water: vec3<real>, e: vec3<real>, c: MorisonShare) -> vec3<real> {
+    let along = e * dot(a_water, e);
+    let normal = a_water - along;
+    return normal * (c.displaced + c.added_normal) + along * (c.displaced + c.added_tangential);
+}

@@ -1,0 +1,229 @@
+// Stepping kernels: all mooring substeps of one coupling step for every line of every realization
+// (method.md sections 1 and 3). CPU twin: src/line/kernel.rs. Two variants:
+//   step_wg:                one workgroup per line, the line held in workgroup memory for all k
+//                           substeps (lines of at most MAX_WG_NODES nodes), one dispatch;
+//   elements_pass/nodes_pass: one thread per element / node, two dispatches per substep.
+// end_forces then writes each line's fairlead and anchor forces.
+//
+// Positions are displacements from a per-node reference (refs); elements use the reference
+// element vector plus the difference of displacements, so f32 keeps millimetre steps of nodes
+// hundreds of metres out (gpu-notes.md). Node refs hold z relative to the seabed.
+
+@group(0) @binding(0) var<uniform> globals: Globals;
+@group(0) @binding(1) var<uniform> counts: Counts;
+@group(0) @binding(2) var<uniform> lines: array<LineReal, MAX_LINES>;
+@group(0) @binding(3) var<uniform> infos: array<LineInfo, MAX_LINES>;
+// nodes_per_realization node references (x, y, z - z_bot, line index), then
+// elems_per_realization reference element vectors (xyz, line index).
+@group(0) @binding(4) var<storage, read> refs: array<vec4<real>>;
+// two per node: displacement from its reference, increment x^n - x^{n-1}
+@group(0) @binding(5) var<storage, read_write> nodes: array<vec4<real>>;
+// two per element: state (sigma, length, 0, 0), force (e, tension + damping)
+@group(0) @binding(6) var<storage, read_write> elems: array<vec4<real>>;
+// two per line instance: fairlead displacement at t_n and at t_{n+1} (uploaded each coupling step)
+@group(0) @binding(7) var<storage, read> fair: array<vec4<real>>;
+// two per line instance: fairlead force and anchor tension; anchor force and top tension
+@group(0) @binding(8) var<storage, read_write> out: array<vec4<real>>;
+// 0: set when a value became non-finite, 1: lowest such node (global index), 2: lowest substep
+@group(0) @binding(10) var<storage, read_write> flags: array<atomic<u32>, 4>;
+
+struct Substep {
+    m: u32,
+    _pad0: u32,
+    _pad1: u32,
+    _pad2: u32,
+}
+// Substep index of the two-pass variant, bound at a dynamic offset per dispatch.
+@group(0) @binding(9) var<uniform> substep: Substep;
+
+fn raise_flag(node: u32, m: u32) {
+    atomicMax(&flags[0], 1u);
+    atomicMin(&flags[1], node);
+    atomicMin(&flags[2], m);
+}
+
+// Increment x^{n+1} - x^n of an interior node from its state and its two elements' forces.
+fn node_increment(p: LineReal, g: Globals, node_ref: vec4<real>, disp: vec3<real>, incr: vec3<real>, lo: vec4<real>, hi: vec4<real>) -> vec3<real> {
+    let h = g.step.x;
+    let v = incr * g.step.y;
+    let gap = node_ref.z + disp.z;
+    let pos = vec3<real>(node_ref.x + disp.x, node_ref.y + disp.y, gap + g.seabed_z.x);
+    let w = water_at(g, pos);
+    let v_rel = w.velocity - v;
+    let c = morison_share(p);
+    var f = hi.xyz * hi.w - lo.xyz * lo.w;
+    f = f + drag_share(v_rel, lo.xyz, c) + drag_share(v_rel, hi.xyz, c);
+    f = f + fluid_inertia_share(w.acceleration, lo.xyz, c) + fluid_inertia_share(w.acceleration, hi.xyz, c);
+    // Two halves of the wet weight w l0.
+    f.z = f.z - 0.5 * p.mass.w * p.axial.x - 0.5 * p.mass.w * p.axial.x;
+    let added = add_added_mass_share(add_added_mass_share(sym3_zero(), lo.xyz, c), hi.xyz, c);
+    f = f + seabed_force(gap, v, 2.0 * p.extra.y, seabed_params(g));
+    return central_difference_increment(incr, f, p.mass.z, added, p.mass.y, h);
+}
+
+var<workgroup> wd: array<vec4<real>, MAX_WG_NODES>;
+var<workgroup> wi: array<vec4<real>, MAX_WG_NODES>;
+var<workgroup> we: array<vec4<real>, MAX_WG_NODES>;
+var<workgroup> ws: array<vec2<real>, MAX_WG_NODES>;
+
+@compute @workgroup_size(WG_SIZE)
+fn step_wg(@builtin(workgroup_id) wid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>, @builtin(local_invocation_index) lid: u32) {
+    let inst = wid.x + wid.y * nwg.x;
+    if (inst >= counts.line_instances) {
+        return;
+    }
+    let l = inst % counts.lines_per_realization;
+    let r = inst / counts.lines_per_realization;
+    let info = infos[l];
+    let p = lines[l];
+    let g = globals;
+    let n = info.segments;
+    let nb = r * counts.nodes_per_realization + info.node_offset;
+    let eb = r * counts.elems_per_realization + info.elem_offset;
+    let er = counts.nodes_per_realization + info.elem_offset;
+    for (var j = lid; j <= n; j += WG_SIZE) {
+        wd[j] = nodes[2u * (nb + j)];
+        wi[j] = nodes[2u * (nb + j) + 1u];
+    }
+    for (var i = lid; i < n; i += WG_SIZE) {
+        ws[i] = elems[2u * (eb + i)].xy;
+    }
+    workgroupBarrier();
+    let inv_h = g.step.y;
+    let fair_from = fair[2u * inst].xyz;
+    let fair_to = fair[2u * inst + 1u].xyz;
+    let k = counts.substeps;
+    for (var m = 0u; m < k; m++) {
+        for (var i = lid; i < n; i += WG_SIZE) {
+            let d = refs[er + i].xyz + wd[i + 1u].xyz - wd[i].xyz;
+            var st = ws[i];
+            we[i] = element_force(p, d, wi[i].xyz * inv_h, wi[i + 1u].xyz * inv_h, &st);
+            ws[i] = st;
+        }
+        workgroupBarrier();
+        for (var j = lid + 1u; j < n; j += WG_SIZE) {
+            let node_ref = refs[info.node_offset + j];
+            let dnew = node_increment(p, g, node_ref, wd[j].xyz, wi[j].xyz, we[j - 1u], we[j]);
+            let disp = wd[j].xyz + dnew;
+            if (!finite3(disp)) {
+                raise_flag(nb + j, m);
+            }
+            wd[j] = vec4<real>(disp, 0.0);
+            wi[j] = vec4<real>(dnew, 0.0);
+        }
+        if (lid == 0u) {
+            let fl = mix(fair_from, fair_to, real(m + 1u) / real(k));
+            wi[n] = vec4<real>(fl - wd[n].xyz, 0.0);
+            wd[n] = vec4<real>(fl, 0.0);
+            wi[0] = vec4<real>(0.0, 0.0, 0.0, 0.0);
+        }
+        workgroupBarrier();
+    }
+    for (var j = lid; j <= n; j += WG_SIZE) {
+        nodes[2u * (nb + j)] = wd[j];
+        nodes[2u * (nb + j) + 1u] = wi[j];
+    }
+    for (var i = lid; i < n; i += WG_SIZE) {
+        elems[2u * (eb + i)] = vec4<real>(ws[i], 0.0, 0.0);
+    }
+}
+
+// Element and line of a global element index of the chunk.
+@compute @workgroup_size(WG_SIZE)
+fn elements_pass(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let ge = gid.x + gid.y * nwg.x * WG_SIZE;
+    if (ge >= counts.elems_total) {
+        return;
+    }
+    let r = ge / counts.elems_per_realization;
+    let le = ge % counts.elems_per_realization;
+    let eref = refs[counts.nodes_per_realization + le];
+    let l = u32(eref.w);
+    let info = infos[l];
+    let p = lines[l];
+    let i = le - info.elem_offset;
+    let a = r * counts.nodes_per_realization + info.node_offset + i;
+    let inv_h = globals.step.y;
+    let d = eref.xyz + nodes[2u * (a + 1u)].xyz - nodes[2u * a].xyz;
+    var st = elems[2u * ge].xy;
+    elems[2u * ge + 1u] = element_force(p, d, nodes[2u * a + 1u].xyz * inv_h, nodes[2u * (a + 1u) + 1u].xyz * inv_h, &st);
+    elems[2u * ge] = vec4<real>(st, 0.0, 0.0);
+}
+
+@compute @workgroup_size(WG_SIZE)
+fn nodes_pass(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let gn = gid.x + gid.y * nwg.x * WG_SIZE;
+    if (gn >= counts.nodes_total) {
+        return;
+    }
+    let r = gn / counts.nodes_per_realization;
+    let ln = gn % counts.nodes_per_realization;
+    let node_ref = refs[ln];
+    let l = u32(node_ref.w);
+    let info = infos[l];
+    let j = ln - info.node_offset;
+    let n = info.segments;
+    let disp = nodes[2u * gn].xyz;
+    if (j == 0u) {
+        nodes[2u * gn + 1u] = vec4<real>(0.0, 0.0, 0.0, 0.0);
+        return;
+    }
+    let m = substep.m;
+    if (j == n) {
+        let inst = r * counts.lines_per_realization + l;
+        let fl = mix(fair[2u * inst].xyz, fair[2u * inst + 1u].xyz, real(m + 1u) / real(counts.substeps));
+        nodes[2u * gn] = vec4<real>(fl, 0.0);
+        nodes[2u * gn + 1u] = vec4<real>(fl - disp, 0.0);
+        return;
+    }
+    let ge = r * counts.elems_per_realization + info.elem_offset + j;
+    let dnew = node_increment(lines[l], globals, node_ref, disp, nodes[2u * gn + 1u].xyz, elems[2u * (ge - 1u) + 1u], elems[2u * ge + 1u]);
+    let x = disp + dnew;
+    if (!finite3(x)) {
+        raise_flag(gn, m);
+    }
+    nodes[2u * gn] = vec4<real>(x, 0.0);
+    nodes[2u * gn + 1u] = vec4<real>(dnew, 0.0);
+}
+
+// Net forces at the ends of each line at the end of the coupling step (CPU twin: end_forces in
+// src/line/kernel.rs): the fairlead node's non-inertial force and the bottom element's force.
+@compute @workgroup_size(WG_SIZE)
+fn end_forces(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let inst = gid.x + gid.y * nwg.x * WG_SIZE;
+    if (inst >= counts.line_instances) {
+        return;
+    }
+    let l = inst % counts.lines_per_realization;
+    let r = inst / counts.lines_per_realization;
+    let info = infos[l];
+    let p = lines[l];
+    let g = globals;
+    let n = info.segments;
+    let nb = r * counts.nodes_per_realization + info.node_offset;
+    let eb = r * counts.elems_per_realization + info.elem_offset;
+    let er = counts.nodes_per_realization + info.elem_offset;
+    let inv_h = g.step.y;
+    // Top element (copy of its state: evaluating must not advance it).
+    let dn = nodes[2u * (nb + n)].xyz;
+    let vn = nodes[2u * (nb + n) + 1u].xyz * inv_h;
+    let d_top = refs[er + n - 1u].xyz + dn - nodes[2u * (nb + n - 1u)].xyz;
+    var st_top = elems[2u * (eb + n - 1u)].xy;
+    let top = element_force(p, d_top, nodes[2u * (nb + n - 1u) + 1u].xyz * inv_h, vn, &st_top);
+    let top_tension = select(real(0.0), max(st_top.x, 0.0) * p.axial.w, st_top.y > p.axial.x);
+    let node_ref = refs[info.node_offset + n];
+    let gap = node_ref.z + dn.z;
+    let pos = vec3<real>(node_ref.x + dn.x, node_ref.y + dn.y, gap + g.seabed_z.x);
+    let w = water_at(g, pos);
+    let c = morison_share(p);
+    var f = -(top.xyz * top.w);
+    f = f + drag_share(w.velocity - vn, top.xyz, c) + fluid_inertia_share(w.acceleration, top.xyz, c);
+    f.z = f.z - 0.5 * p.mass.w * p.axial.x;
+    f = f + seabed_force(gap, vn, p.extra.y, seabed_params(g));
+    // Bottom element.
+    let d_bot = refs[er].xyz + nodes[2u * (nb + 1u)].xyz - nodes[2u * nb].xyz;
+    var st_bot = elems[2u * eb].xy;
+    let bot = element_force(p, d_bot, nodes[2u * nb + 1u].xyz * inv_h, nodes[2u * (nb + 1u) + 1u].xyz * inv_h, &st_bot);
+    out[2u * inst] = vec4<real>(f, abs(bot.w));
+    out[2u * inst + 1u] = vec4<real>(bot.xyz * bot.w, top_tension);
+}

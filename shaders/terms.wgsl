@@ -1,0 +1,76 @@
+// Standalone entry points that run one physics term per invocation on given inputs, so that each
+// WGSL term is tested against its CPU twin (tests/gpu_terms.rs). Inputs and outputs are vec4
+// records, IN_STRIDE and OUT_STRIDE per case, laid out as documented per entry point.
+
+@group(0) @binding(0) var<uniform> globals: Globals;
+@group(0) @binding(2) var<uniform> lines: array<LineReal, MAX_LINES>;
+@group(0) @binding(10) var<storage, read> test_in: array<vec4<real>>;
+@group(0) @binding(11) var<storage, read_write> test_out: array<vec4<real>>;
+
+struct TestCounts {
+    cases: u32,
+    _pad0: u32,
+    _pad1: u32,
+    _pad2: u32,
+}
+@group(0) @binding(12) var<uniform> test_counts: TestCounts;
+
+const IN_STRIDE: u32 = 5u;
+const OUT_STRIDE: u32 = 4u;
+
+// in: element vector d, v_a, v_b, (sigma, length) -> out: (e, tension + damping), (sigma, length)
+@compute @workgroup_size(WG_SIZE)
+fn test_internal_force(@builtin(global_invocation_id) gid: vec3<u32>) {
+    let c = gid.x;
+    if (c >= test_counts.cases) {
+        return;
+    }
+    let b = c * IN_STRIDE;
+    var st = test_in[b + 3u].xy;
+    let f = element_force(lines[0], test_in[b].xyz, test_in[b + 1u].xyz, test_in[b + 2u].xyz, &st);
+    test_out[c * OUT_STRIDE] = f;
+    test_out[c * OUT_STRIDE + 1u] = vec4<real>(st, 0.0, 0.0);
+}
+
+// in: v_rel, e, a_water -> out: drag share, fluid inertia share, added mass diagonal, off-diagonal
+@compute @workgroup_size(WG_SIZE)
+fn test_morison(@builtin(global_invocation_id) gid: vec3<u32>) {
+    let c = gid.x;
+    if (c >= test_counts.cases) {
+        return;
+    }
+    let b = c * IN_STRIDE;
+    let s = morison_share(lines[0]);
+    let e = test_in[b + 1u].xyz;
+    let m = add_added_mass_share(sym3_zero(), e, s);
+    test_out[c * OUT_STRIDE] = vec4<real>(drag_share(test_in[b].xyz, e, s), 0.0);
+    test_out[c * OUT_STRIDE + 1u] = vec4<real>(fluid_inertia_share(test_in[b + 2u].xyz, e, s), 0.0);
+    test_out[c * OUT_STRIDE + 2u] = vec4<real>(m.d, 0.0);
+    test_out[c * OUT_STRIDE + 3u] = vec4<real>(m.o, 0.0);
+}
+
+// in: (gap, contact area, x for tanh, 0), v -> out: seabed force, (tanh(x), 0, 0, 0)
+@compute @workgroup_size(WG_SIZE)
+fn test_seabed(@builtin(global_invocation_id) gid: vec3<u32>) {
+    let c = gid.x;
+    if (c >= test_counts.cases) {
+        return;
+    }
+    let b = c * IN_STRIDE;
+    let a = test_in[b];
+    test_out[c * OUT_STRIDE] = vec4<real>(seabed_force(a.x, test_in[b + 1u].xyz, a.y, seabed_params(globals)), 0.0);
+    test_out[c * OUT_STRIDE + 1u] = vec4<real>(tanh_r(a.z), 0.0, 0.0, 0.0);
+}
+
+// in: d_prev, force, (mass, xi, h, 0), added diagonal, added off-diagonal -> out: increment
+@compute @workgroup_size(WG_SIZE)
+fn test_update(@builtin(global_invocation_id) gid: vec3<u32>) {
+    let c = gid.x;
+    if (c >= test_counts.cases) {
+        return;
+    }
+    let b = c * IN_STRIDE;
+    let s = test_in[b + 2u];
+    let added = Sym3(test_in[b + 3u].xyz, test_in[b + 4u].xyz);
+    test_out[c * OUT_STRIDE] = vec4<real>(central_difference_increment(test_in[b].xyz, test_in[b + 1u].xyz, s.x, added, s.y, s.z), 0.0);
+}
