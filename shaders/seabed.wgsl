@@ -45,7 +45,7 @@ fn seabed_force(gap: real, v: vec3<real>, area: real, sb: SeabedParams) -> vec3<
     if (gap >= 0.0) {
         return vec3<real>(0.0, 0.0, 0.0);
     }
-    let normal = area * (sb.stiffness * (-gap) - sb.damping * v.z);
+    let normal = area * (-sb.stiffness * gap - sb.damping * v.z);
     let fz = max(normal, 0.0);
     var f = vec3<real>(0.0, 0.0, fz);
     if (sb.friction > 0.0 && fz > 0.0) {

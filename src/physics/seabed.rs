@@ -26,10 +26,17 @@ pub struct SeabedParams {
 /// Seabed force on a node at `x` moving at `v` with contact area `area` [m^2]; zero above the seabed.
 #[inline(always)]
 pub fn seabed_force(x: V3, v: V3, area: f64, sb: &SeabedParams) -> V3 {
-    if x.z >= sb.z {
+    seabed_force_gap(x.z - sb.z, v, area, sb)
+}
+
+/// As [`seabed_force`], from the node's height above the seabed `gap = z - z_bot` [m] (the input
+/// the GPU twin gets: its positions are stored relative to the seabed).
+#[inline(always)]
+pub fn seabed_force_gap(gap: f64, v: V3, area: f64, sb: &SeabedParams) -> V3 {
+    if gap >= 0.0 {
         return V3::ZERO;
     }
-    let normal = area * (sb.stiffness * (sb.z - x.z) - sb.damping * v.z);
+    let normal = area * (-sb.stiffness * gap - sb.damping * v.z);
     let fz = normal.max(0.0);
     let mut f = V3::new(0.0, 0.0, fz);
     if sb.friction > 0.0 && fz > 0.0 {

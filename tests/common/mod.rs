@@ -64,3 +64,53 @@ impl SingleLine<'_> {
         )
     }
 }
+
+/// The shared GPU context of this test binary (one device per binary). `None` when there is no
+/// adapter, after saying so loudly; with `VFMOOR_REQUIRE_GPU=1` (set by CI) that is a failure.
+pub fn gpu() -> Option<std::sync::Arc<vfmoor::gpu::GpuContext>> {
+    use std::sync::{Arc, OnceLock};
+    static CTX: OnceLock<Result<Arc<vfmoor::gpu::GpuContext>, String>> = OnceLock::new();
+    match CTX.get_or_init(|| {
+        vfmoor::gpu::GpuContext::new(true)
+            .map(Arc::new)
+            .map_err(|e| e.to_string())
+    }) {
+        Ok(c) => Some(c.clone()),
+        Err(e) => {
+            if std::env::var("VFMOOR_REQUIRE_GPU").as_deref() == Ok("1") {
+                panic!("VFMOOR_REQUIRE_GPU=1 but no GPU adapter could be opened: {e}");
+            }
+            eprintln!("SKIPPED: no GPU adapter ({e}); install mesa-vulkan-drivers, or set VFMOOR_REQUIRE_GPU=1 to fail instead");
+            None
+        }
+    }
+}
+
+/// A small deterministic generator (SplitMix64) for random but reproducible test inputs.
+pub struct Rng(pub u64);
+
+impl Rng {
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    /// Uniform in [a, b).
+    pub fn range(&mut self, a: f64, b: f64) -> f64 {
+        a + (b - a) * (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    /// A random unit vector.
+    pub fn unit(&mut self) -> vfmoor::vec3::V3 {
+        loop {
+            let v = vfmoor::vec3::V3::new(self.range(-1.0, 1.0), self.range(-1.0, 1.0), self.range(-1.0, 1.0));
+            let n = v.norm();
+            if n > 0.1 && n <= 1.0 {
+                return v / n;
+            }
+        }
+    }
+}

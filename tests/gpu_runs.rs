@@ -1,0 +1,328 @@
+//! Whole runs on the GPU against the CPU path and against themselves (issue 3): OC3 case (b),
+//! batches of realizations with different motions, lines of different types and segment counts in
+//! one batch, both stepping kernels, chunked batches, and the non-finite flag.
+
+mod common;
+use common::*;
+use std::path::Path;
+use std::sync::Arc;
+use vfmoor::backend::LineBackend;
+use vfmoor::case::Case;
+use vfmoor::gpu::backend::{GpuBackend, GpuOptions, Kernel};
+use vfmoor::gpu::{GpuContext, Precision};
+use vfmoor::line::state::BatchState;
+use vfmoor::motion::Pose;
+use vfmoor::run::{cpu_backend, fairleads, initial_statics};
+use vfmoor::vec3::V3;
+use vfmoor::Error;
+
+/// FairTen of every line of every realization at every output sample; realization r's surge
+/// amplitude is `amplitude(r)` (the case's sinusoid scaled).
+fn series(
+    case: &Case,
+    b: &mut dyn LineBackend,
+    duration: f64,
+    amplitude: &dyn Fn(usize) -> f64,
+) -> Result<Vec<Vec<f64>>, Error> {
+    let n_lines = case.system.lines.len();
+    let r_count = b.realizations();
+    let a0 = case
+        .spec
+        .motion
+        .as_ref()
+        .and_then(|m| m.surge)
+        .map(|s| s.amplitude)
+        .unwrap_or(1.0);
+    let pose = |t: f64, r: usize| {
+        let mut d = case.motion.dofs_at(t);
+        d[0] *= amplitude(r) / a0;
+        Pose::from_dofs_deg(d)
+    };
+    let fill = |t: f64, out: &mut Vec<V3>| {
+        let mut one = vec![V3::ZERO; n_lines];
+        for r in 0..r_count {
+            fairleads(case, &pose(t, r), &mut one);
+            out[r * n_lines..(r + 1) * n_lines].copy_from_slice(&one);
+        }
+    };
+    let (mut from, mut to) = (vec![V3::ZERO; n_lines * r_count], vec![V3::ZERO; n_lines * r_count]);
+    fill(0.0, &mut from);
+    let mut rows = vec![];
+    let steps = (duration / case.dt).round() as usize;
+    for n in 0..steps {
+        let t0 = n as f64 * case.dt;
+        fill(t0 + case.dt, &mut to);
+        b.step(t0, &from, &to)?;
+        std::mem::swap(&mut from, &mut to);
+        if (n + 1) % case.output_every == 0 {
+            rows.push(b.end_forces().iter().map(|f| f.fairlead.norm()).collect());
+        }
+    }
+    Ok(rows)
+}
+
+fn gpu_backend(ctx: &Arc<GpuContext>, case: &Case, r: usize, opts: GpuOptions) -> GpuBackend {
+    let st = initial_statics(case).unwrap();
+    let state = BatchState::at_rest(&case.system, &st.positions, r);
+    GpuBackend::new(
+        ctx.clone(),
+        case.system.clone(),
+        &state,
+        case.water,
+        case.mooring.h,
+        case.mooring.substeps,
+        opts,
+    )
+    .unwrap()
+}
+
+fn opts(p: Precision) -> GpuOptions {
+    GpuOptions {
+        precision: p,
+        ..Default::default()
+    }
+}
+
+fn stats(x: &[f64]) -> [f64; 4] {
+    let n = x.len() as f64;
+    let mean = x.iter().sum::<f64>() / n;
+    let std = (x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n).sqrt();
+    [
+        x.iter().cloned().fold(f64::MIN, f64::max),
+        x.iter().cloned().fold(f64::MAX, f64::min),
+        mean,
+        std,
+    ]
+}
+
+fn max_rel(a: &[Vec<f64>], b: &[Vec<f64>]) -> f64 {
+    a.iter()
+        .flatten()
+        .zip(b.iter().flatten())
+        .map(|(x, y)| (x - y).abs() / y.abs())
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn case_b_60_s_matches_the_cpu_path() {
+    let Some(ctx) = gpu() else { return };
+    let case = case("oc3_mooring.toml", &[]);
+    let st = initial_statics(&case).unwrap();
+    let one = |_: usize| 5.0;
+    let cpu = series(&case, &mut cpu_backend(&case, &st, 1), 60.0, &one).unwrap();
+    let t_static = st.lines[0].fairlead_tension;
+    if ctx.adapter.shader_f64 {
+        let g = series(
+            &case,
+            &mut gpu_backend(&ctx, &case, 1, opts(Precision::F64)),
+            60.0,
+            &one,
+        )
+        .unwrap();
+        let e = max_rel(&g, &cpu);
+        println!("f64: largest relative FairTen difference over 60 s: {e:.3e}");
+        assert!(e < 1e-8);
+    }
+    let g = series(
+        &case,
+        &mut gpu_backend(&ctx, &case, 1, opts(Precision::F32)),
+        60.0,
+        &one,
+    )
+    .unwrap();
+    let worst = g
+        .iter()
+        .flatten()
+        .zip(cpu.iter().flatten())
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max);
+    println!(
+        "f32: largest FairTen difference {worst:.1} N = {:.4} % of the static tension",
+        100.0 * worst / t_static
+    );
+    assert!(worst < 5e-3 * t_static);
+    for line in 0..3 {
+        let a: Vec<f64> = g.iter().map(|r| r[line]).collect();
+        let b: Vec<f64> = cpu.iter().map(|r| r[line]).collect();
+        let (sa, sb) = (stats(&a), stats(&b));
+        for k in 0..4 {
+            let e = (sa[k] - sb[k]).abs() / sb[k].abs();
+            println!(
+                "f32 line {} {}: {:.1} vs {:.1} N ({:.4} %)",
+                line + 1,
+                ["max", "min", "mean", "std"][k],
+                sa[k],
+                sb[k],
+                100.0 * e
+            );
+            assert!(e < 3e-3);
+        }
+    }
+}
+
+#[test]
+fn a_batch_gives_each_realization_its_lone_result() {
+    let Some(ctx) = gpu() else { return };
+    let case = case("oc3_mooring.toml", &[]);
+    let prec = if ctx.adapter.shader_f64 {
+        Precision::F64
+    } else {
+        Precision::F32
+    };
+    let r = 4;
+    let amp = |i: usize| (i + 1) as f64;
+    let batch = series(&case, &mut gpu_backend(&ctx, &case, r, opts(prec)), 10.0, &amp).unwrap();
+    let st = initial_statics(&case).unwrap();
+    let cpu_batch = series(&case, &mut cpu_backend(&case, &st, r), 10.0, &amp).unwrap();
+    for i in 0..r {
+        let alone = series(&case, &mut gpu_backend(&ctx, &case, 1, opts(prec)), 10.0, &|_| amp(i)).unwrap();
+        let mine: Vec<Vec<f64>> = batch.iter().map(|row| row[3 * i..3 * i + 3].to_vec()).collect();
+        let e = max_rel(&mine, &alone);
+        println!("realization {i} (amplitude {} m): batch vs alone {e:.3e}", amp(i));
+        assert!(e <= 1e-12, "{e}");
+        let cpu_alone = series(&case, &mut cpu_backend(&case, &st, 1), 10.0, &|_| amp(i)).unwrap();
+        let cpu_mine: Vec<Vec<f64>> = cpu_batch.iter().map(|row| row[3 * i..3 * i + 3].to_vec()).collect();
+        assert_eq!(cpu_mine, cpu_alone, "CPU batch differs from CPU alone");
+    }
+    // Different amplitudes really give different results.
+    assert!((batch[50][0] - batch[50][9]).abs() > 1e3);
+}
+
+fn mixed_case(lines: &[usize], mooring_dt: Option<f64>) -> Case {
+    // Three line types and segment counts around the OC3 pattern.
+    let all = [
+        ("main", "[853.87, 0.0, -320.0]", "[5.2, 0.0, -70.0]", 902.2, 30),
+        (
+            "light",
+            "[-426.935, 739.473112, -320.0]",
+            "[-2.6, 4.503332, -70.0]",
+            905.0,
+            20,
+        ),
+        (
+            "heavy",
+            "[-426.935, -739.473112, -320.0]",
+            "[-2.6, -4.503332, -70.0]",
+            900.0,
+            45,
+        ),
+    ];
+    let mut text = String::from(
+        "[simulation]\nduration = 10.0\n[environment]\ndepth = 320.0\n\
+         [[line_types]]\nname = \"main\"\ndiameter = 0.09\nmass_per_length = 77.7066\nea = 384.243e6\naxial_damping = -0.8\n\
+         [[line_types]]\nname = \"light\"\ndiameter = 0.07\nmass_per_length = 45.0\nea = 2.0e8\naxial_damping = -0.5\ncd_normal = 1.2\n\
+         [[line_types]]\nname = \"heavy\"\ndiameter = 0.12\nmass_per_length = 130.0\nea = 6.0e8\naxial_damping = -1.0\nca_tangential = 0.5\n",
+    );
+    for &i in lines {
+        let (t, a, f, l, s) = all[i];
+        text += &format!("[[lines]]\ntype = \"{t}\"\nanchor = {a}\nfairlead = {f}\nlength = {l}\nsegments = {s}\n");
+    }
+    text += "[motion]\nkind = \"sinusoid\"\nsurge = { amplitude = 4.0, period = 12.0 }\n";
+    if let Some(h) = mooring_dt {
+        text = text.replace("duration = 10.0\n", &format!("duration = 10.0\nmooring_dt = {h:e}\n"));
+    }
+    case_text(&text, Path::new("mixed.toml"))
+}
+
+#[test]
+fn lines_of_different_types_and_lengths_in_one_batch() {
+    let Some(ctx) = gpu() else { return };
+    let prec = if ctx.adapter.shader_f64 {
+        Precision::F64
+    } else {
+        Precision::F32
+    };
+    let all = mixed_case(&[0, 1, 2], None);
+    let together = series(&all, &mut gpu_backend(&ctx, &all, 2, opts(prec)), 10.0, &|_| 4.0).unwrap();
+    for l in 0..3 {
+        // Alone, with the step the batch uses (its most restrictive line sets it).
+        let single = mixed_case(&[l], Some(all.mooring.h));
+        assert_eq!(single.mooring.substeps, all.mooring.substeps);
+        let alone = series(&single, &mut gpu_backend(&ctx, &single, 1, opts(prec)), 10.0, &|_| 4.0).unwrap();
+        for r in 0..2 {
+            let mine: Vec<Vec<f64>> = together.iter().map(|row| vec![row[3 * r + l]]).collect();
+            let e = max_rel(&mine, &alone);
+            println!(
+                "line {} ({} segments), realization {r}: in the batch vs alone {e:.3e}",
+                l + 1,
+                single.system.lines[0].segments
+            );
+            assert!(e <= 1e-12, "{e}");
+        }
+    }
+}
+
+#[test]
+fn both_kernels_and_chunking_agree() {
+    let Some(ctx) = gpu() else { return };
+    let prec = if ctx.adapter.shader_f64 {
+        Precision::F64
+    } else {
+        Precision::F32
+    };
+    let case = case("oc3_mooring.toml", &[]);
+    let amp = |i: usize| 2.0 + i as f64;
+    let wg = series(
+        &case,
+        &mut gpu_backend(
+            &ctx,
+            &case,
+            5,
+            GpuOptions {
+                kernel: Some(Kernel::Workgroup),
+                ..opts(prec)
+            },
+        ),
+        5.0,
+        &amp,
+    )
+    .unwrap();
+    let mut chunked_backend = gpu_backend(
+        &ctx,
+        &case,
+        5,
+        GpuOptions {
+            kernel: Some(Kernel::TwoPass),
+            max_realizations_per_chunk: Some(2),
+            ..opts(prec)
+        },
+    );
+    assert_eq!(chunked_backend.chunks(), 3);
+    let two = series(&case, &mut chunked_backend, 5.0, &amp).unwrap();
+    let e = max_rel(&two, &wg);
+    println!("two-pass kernel in 3 chunks vs workgroup kernel in 1: {e:.3e}");
+    // Same arithmetic in a different order of dispatch: identical in f64 up to round-off.
+    assert!(e <= if prec == Precision::F64 { 1e-12 } else { 1e-5 }, "{e}");
+    // Positions read back land where the CPU puts them.
+    let st = initial_statics(&case).unwrap();
+    let mut cpu = cpu_backend(&case, &st, 5);
+    series(&case, &mut cpu, 5.0, &amp).unwrap();
+    let (gp, cp) = (chunked_backend.positions(4), cpu.positions(4));
+    let worst = gp.iter().zip(&cp).map(|(a, b)| (*a - *b).norm()).fold(0.0, f64::max);
+    println!("realization 4 node positions, GPU vs CPU: {worst:.3e} m");
+    assert!(worst < if prec == Precision::F64 { 1e-8 } else { 1e-3 });
+}
+
+#[test]
+fn the_non_finite_flag_names_the_node() {
+    let Some(ctx) = gpu() else { return };
+    // Normal drag 1e4 makes the lagged-velocity drag unstable (as in tests/cli.rs for the CPU).
+    let case = case("oc3_mooring.toml", &["line_types.0.cd_normal=1e4"]);
+    let mut b = gpu_backend(&ctx, &case, 1, opts(Precision::F32));
+    let err = series(&case, &mut b, 30.0, &|_| 5.0).unwrap_err();
+    println!("{err}");
+    match err {
+        Error::NonFinite {
+            realization,
+            line,
+            node,
+            time,
+        } => {
+            assert_eq!(realization, 0);
+            assert!((1..=3).contains(&line));
+            assert!((1..30).contains(&node), "node {node} is interior");
+            assert!(time > 0.0 && time < 30.0);
+        }
+        e => panic!("expected a non-finite error, got {e}"),
+    }
+}

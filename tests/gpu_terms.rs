@@ -1,0 +1,266 @@
+//! Each WGSL physics term against its CPU twin on random but physical inputs: slack and taut
+//! elements, nodes above, on and below the seabed, vertical elements. Tolerances (issue 3): f64
+//! within 1e-12 relative, f32 within 1e-5, both relative to the term's scale in the batch.
+
+mod common;
+use common::*;
+use vfmoor::gpu::terms::{run_term, IN_STRIDE};
+use vfmoor::gpu::Precision;
+use vfmoor::line::{Environment, LineInput, LineParams};
+use vfmoor::physics::internal_force::{axial_damping, path_unit, stress_total, StrainMeasure};
+use vfmoor::physics::morison::{add_added_mass_share, drag_share, fluid_inertia_share};
+use vfmoor::physics::seabed::{seabed_force_gap, SeabedParams};
+use vfmoor::physics::update::central_difference_increment;
+use vfmoor::vec3::{Sym3, V3};
+
+const CASES: usize = 500;
+
+fn oc3_line() -> LineParams {
+    let env = Environment {
+        depth: 320.0,
+        rho_water: 1025.0,
+        gravity: 9.80665,
+        current: V3::ZERO,
+    };
+    LineParams::new(
+        &LineInput {
+            type_name: "main".into(),
+            diameter: 0.09,
+            mass_per_length: 77.7066,
+            ea: 384.243e6,
+            axial_damping: -0.8,
+            internal_damping: 0.0,
+            cd_normal: 1.6,
+            cd_tangential: 0.1,
+            ca_normal: 1.0,
+            ca_tangential: 0.2,
+            anchor: V3::new(853.87, 0.0, -320.0),
+            fairlead_body: V3::new(5.2, 0.0, -70.0),
+            length: 902.2,
+            segments: 30,
+            strain: StrainMeasure::Engineering,
+        },
+        &env,
+    )
+}
+
+fn seabed() -> SeabedParams {
+    SeabedParams {
+        z: -320.0,
+        stiffness: 3.0e6,
+        damping: 3.0e5,
+        friction: 0.6,
+        friction_velocity: 1e-3,
+    }
+}
+
+fn tol(p: Precision) -> f64 {
+    match p {
+        Precision::F64 => 1e-12,
+        Precision::F32 => 1e-5,
+    }
+}
+
+fn v4(v: V3) -> [f64; 4] {
+    [v.x, v.y, v.z, 0.0]
+}
+
+fn v3(a: [f64; 4]) -> V3 {
+    V3::new(a[0], a[1], a[2])
+}
+
+/// Largest difference over the batch relative to the largest CPU magnitude (the term's scale).
+fn check(name: &str, p: Precision, cpu: &[V3], gpu: &[V3]) {
+    let scale = cpu.iter().map(|v| v.norm()).fold(0.0, f64::max);
+    let worst = cpu.iter().zip(gpu).map(|(a, b)| (*a - *b).norm()).fold(0.0, f64::max);
+    println!(
+        "{name} {p}: worst difference {:.3e} of scale {scale:.3e} ({:.3e} relative)",
+        worst,
+        worst / scale
+    );
+    assert!(worst <= tol(p) * scale, "{name} {p}: {worst} > {} * {scale}", tol(p));
+}
+
+fn precisions(ctx: &vfmoor::gpu::GpuContext) -> Vec<Precision> {
+    let mut v = vec![Precision::F32];
+    if ctx.adapter.shader_f64 {
+        v.push(Precision::F64);
+    } else {
+        assert!(
+            std::env::var("VFMOOR_REQUIRE_GPU").as_deref() != Ok("1"),
+            "the CI adapter must offer SHADER_F64"
+        );
+    }
+    v
+}
+
+#[test]
+fn internal_force_matches_cpu() {
+    let Some(ctx) = gpu() else { return };
+    let p = oc3_line();
+    let mut rng = Rng(1);
+    let mut cases = vec![];
+    for i in 0..CASES {
+        // Strains from -5 % (slack) to +5 % (taut), never within 0.1 % of zero; every tenth
+        // element vertical.
+        let eps = rng.range(0.001, 0.05) * if i % 2 == 0 { 1.0 } else { -1.0 };
+        let e = if i % 10 == 0 {
+            V3::new(0.0, 0.0, 1.0)
+        } else {
+            rng.unit()
+        };
+        let l = p.l0 * (1.0 + eps);
+        let l_prev = l * (1.0 + rng.range(-1e-4, 1e-4));
+        let sigma = stress_total(l_prev, p.l0, p.e_mod, StrainMeasure::Engineering);
+        let va = V3::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-1.0, 1.0));
+        let vb = V3::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-1.0, 1.0));
+        cases.push([v4(e * l), v4(va), v4(vb), [sigma, l_prev, 0.0, 0.0], [0.0; 4]]);
+    }
+    for prec in precisions(&ctx) {
+        let out = run_term(&ctx, prec, "test_internal_force", &p, &seabed(), &cases).unwrap();
+        let (mut ce, mut ge, mut cs, mut gs) = (vec![], vec![], vec![], vec![]);
+        for (c, o) in cases.iter().zip(&out) {
+            let d = v3(c[0]);
+            let l = d.norm();
+            let e = d * (1.0 / l);
+            let (mut sigma, mut length) = (c[3][0], c[3][1]);
+            let t = path_unit(&mut sigma, &mut length, l, &p.axial());
+            let s = t + axial_damping(p.ba, e, v3(c[1]), v3(c[2]), p.inv_l0);
+            ce.push(e);
+            ge.push(v3(o[0]));
+            cs.push(V3::new(s, 0.0, 0.0));
+            gs.push(V3::new(o[0][3], 0.0, 0.0));
+            // The state: sigma and length.
+            assert!((o[1][1] - length).abs() <= tol(prec) * length);
+        }
+        check("internal force: unit vector", prec, &ce, &ge);
+        check("internal force: tension + damping", prec, &cs, &gs);
+    }
+}
+
+#[test]
+fn morison_matches_cpu() {
+    let Some(ctx) = gpu() else { return };
+    let p = oc3_line();
+    let mut rng = Rng(2);
+    let cases: Vec<_> = (0..CASES)
+        .map(|i| {
+            let e = if i % 10 == 0 {
+                V3::new(0.0, 0.0, 1.0)
+            } else {
+                rng.unit()
+            };
+            let v = V3::new(rng.range(-2.0, 2.0), rng.range(-2.0, 2.0), rng.range(-2.0, 2.0));
+            let a = V3::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-1.0, 1.0));
+            [v4(v), v4(e), v4(a), [0.0; 4], [0.0; 4]]
+        })
+        .collect();
+    for prec in precisions(&ctx) {
+        let out = run_term(&ctx, prec, "test_morison", &p, &seabed(), &cases).unwrap();
+        let (mut cd, mut gd, mut ci, mut gi, mut cm, mut gm) = (vec![], vec![], vec![], vec![], vec![], vec![]);
+        for (c, o) in cases.iter().zip(&out) {
+            let (v, e, a) = (v3(c[0]), v3(c[1]), v3(c[2]));
+            cd.push(drag_share(v, e, &p.morison));
+            gd.push(v3(o[0]));
+            ci.push(fluid_inertia_share(a, e, &p.morison));
+            gi.push(v3(o[1]));
+            let m = add_added_mass_share(Sym3::default(), e, &p.morison);
+            cm.push(V3::new(m.xx, m.yy, m.zz));
+            cm.push(V3::new(m.xy, m.xz, m.yz));
+            gm.push(v3(o[2]));
+            gm.push(v3(o[3]));
+        }
+        check("morison: drag", prec, &cd, &gd);
+        check("morison: fluid inertia", prec, &ci, &gi);
+        check("morison: added mass", prec, &cm, &gm);
+    }
+}
+
+#[test]
+fn seabed_matches_cpu() {
+    let Some(ctx) = gpu() else { return };
+    let p = oc3_line();
+    let sb = seabed();
+    let mut rng = Rng(3);
+    let cases: Vec<_> = (0..CASES)
+        .map(|i| {
+            // Above, exactly on, and below the seabed (up to 1 cm), sliding fast and slowly
+            // (inside the tanh's smooth range), and tanh arguments from -30 to 30.
+            let gap = match i % 5 {
+                0 => 0.0,
+                1 => rng.range(0.0, 0.01),
+                _ => rng.range(-0.01, 0.0),
+            };
+            let vh = if i % 3 == 0 { 1e-3 } else { 1.0 };
+            let v = V3::new(rng.range(-vh, vh), rng.range(-vh, vh), rng.range(-0.02, 0.02));
+            let x = if i % 4 == 0 {
+                rng.range(-0.5, 0.5)
+            } else {
+                rng.range(-30.0, 30.0)
+            };
+            [[gap, 0.09 * 30.0, x, 0.0], v4(v), [0.0; 4], [0.0; 4], [0.0; 4]]
+        })
+        .collect();
+    for prec in precisions(&ctx) {
+        let out = run_term(&ctx, prec, "test_seabed", &p, &sb, &cases).unwrap();
+        let (mut cf, mut gf, mut ct, mut gt) = (vec![], vec![], vec![], vec![]);
+        for (c, o) in cases.iter().zip(&out) {
+            cf.push(seabed_force_gap(c[0][0], v3(c[1]), c[0][1], &sb));
+            gf.push(v3(o[0]));
+            // tanh: relative to its own value (scale 1 would hide errors near zero).
+            let t = c[0][2].tanh();
+            let g = o[1][0];
+            assert!(
+                (t - g).abs() <= tol(prec) * t.abs().max(1e-3),
+                "tanh({}) = {t} vs {g}",
+                c[0][2]
+            );
+            ct.push(V3::new(t, 0.0, 0.0));
+            gt.push(V3::new(g, 0.0, 0.0));
+        }
+        check("seabed: force", prec, &cf, &gf);
+        check("seabed: tanh", prec, &ct, &gt);
+    }
+}
+
+#[test]
+fn update_matches_cpu() {
+    let Some(ctx) = gpu() else { return };
+    let p = oc3_line();
+    let mut rng = Rng(4);
+    let mut cpu_in = vec![];
+    let cases: Vec<_> = (0..CASES)
+        .map(|i| {
+            let d_prev = V3::new(rng.range(-1e-2, 1e-2), rng.range(-1e-2, 1e-2), rng.range(-1e-2, 1e-2));
+            let f = V3::new(rng.range(-1e5, 1e5), rng.range(-1e5, 1e5), rng.range(-1e5, 1e5));
+            let (e1, e2) = (
+                rng.unit(),
+                if i % 10 == 0 {
+                    V3::new(0.0, 0.0, 1.0)
+                } else {
+                    rng.unit()
+                },
+            );
+            let added = add_added_mass_share(add_added_mass_share(Sym3::default(), e1, &p.morison), e2, &p.morison);
+            let xi = if i % 2 == 0 { 0.0 } else { 0.3 };
+            cpu_in.push((d_prev, f, added, xi));
+            [
+                v4(d_prev),
+                v4(f),
+                [p.node_mass, xi, 3.3e-3, 0.0],
+                [added.xx, added.yy, added.zz, 0.0],
+                [added.xy, added.xz, added.yz, 0.0],
+            ]
+        })
+        .collect();
+    assert_eq!(cases[0].len(), IN_STRIDE);
+    for prec in precisions(&ctx) {
+        let out = run_term(&ctx, prec, "test_update", &p, &seabed(), &cases).unwrap();
+        let cpu: Vec<V3> = cpu_in
+            .iter()
+            .map(|(d, f, a, xi)| central_difference_increment(*d, *f, p.node_mass, *a, *xi, 3.3e-3))
+            .collect();
+        let gpu: Vec<V3> = out.iter().map(|o| v3(o[0])).collect();
+        check("update: increment", prec, &cpu, &gpu);
+    }
+}
