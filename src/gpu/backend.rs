@@ -33,7 +33,8 @@ pub enum Kernel {
 #[derive(Clone, Copy, Debug)]
 pub struct GpuOptions {
     pub precision: Precision,
-    /// Kernel; `None` picks [`Kernel::Workgroup`] when every line fits it.
+    /// Kernel; `None` picks [`Kernel::Workgroup`] for small batches whose lines fit it
+    /// ([`WORKGROUP_KERNEL_BELOW_LINES`]) and [`Kernel::TwoPass`] otherwise.
     pub kernel: Option<Kernel>,
     /// Cap on realizations per chunk (default: as many as the binding limit allows).
     pub max_realizations_per_chunk: Option<usize>,
@@ -107,6 +108,12 @@ pub struct GpuBackend {
 }
 
 const FLAGS_INIT: [u32; 4] = [0, u32::MAX, u32::MAX, 0];
+
+/// Batches of fewer lines than this use the workgroup kernel by default, larger ones the two-pass
+/// kernel. Measured on lavapipe (`vfmoor bench --kernel ...`, OC3, f32): the workgroup kernel is
+/// 2.9x faster for 1 realization (3 lines), even at 4 (12 lines), and the two-pass kernel 2.7x
+/// faster at 64 realizations and 2.8x at 1024.
+pub const WORKGROUP_KERNEL_BELOW_LINES: usize = 12;
 
 fn entry(binding: u32, b: &wgpu::Buffer) -> wgpu::BindGroupEntry<'_> {
     wgpu::BindGroupEntry {
@@ -197,7 +204,7 @@ impl GpuBackend {
                 ));
             }
             Some(k) => k,
-            None if wg_fits => Kernel::Workgroup,
+            None if wg_fits && realizations * n_lines < WORKGROUP_KERNEL_BELOW_LINES => Kernel::Workgroup,
             None => Kernel::TwoPass,
         };
 
