@@ -102,6 +102,7 @@ pub struct GpuBackend {
     readback: wgpu::Buffer,
     readback_size: u64,
     fair_host: Vec<u8>,
+    globals_host: Vec<u8>,
     forces: Vec<EndForces>,
     profile: bool,
     pub timings: GpuTimings,
@@ -114,6 +115,18 @@ const FLAGS_INIT: [u32; 4] = [0, u32::MAX, u32::MAX, 0];
 /// 2.9x faster for 1 realization (3 lines), even at 4 (12 lines), and the two-pass kernel 2.7x
 /// faster at 64 realizations and 2.8x at 1024.
 pub const WORKGROUP_KERNEL_BELOW_LINES: usize = 12;
+
+/// Rows of `Globals` (common.wgsl): step, current, seabed, seabed height.
+fn globals_rows(sys: &MooringSystem, water: &UniformCurrent, h: f64, t0: f64) -> [[f64; 4]; 4] {
+    let sb = &sys.seabed;
+    let c = water.velocity;
+    [
+        [h, 1.0 / h, t0, 0.0],
+        [c.x, c.y, c.z, 0.0],
+        [sb.stiffness, sb.damping, sb.friction, sb.friction_velocity],
+        [sb.z, 0.0, 0.0, 0.0],
+    ]
+}
 
 fn entry(binding: u32, b: &wgpu::Buffer) -> wgpu::BindGroupEntry<'_> {
     wgpu::BindGroupEntry {
@@ -267,16 +280,11 @@ impl GpuBackend {
         let u = wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST;
         let s = wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::COPY_SRC;
         let sb = &sys.seabed;
-        let c = water.velocity;
-        let globals_rows = |t0: f64| {
-            [
-                [h, 1.0 / h, t0, 0.0],
-                [c.x, c.y, c.z, 0.0],
-                [sb.stiffness, sb.damping, sb.friction, sb.friction_velocity],
-                [sb.z, 0.0, 0.0, 0.0],
-            ]
-        };
-        let globals = buf("globals", &layout::globals_bytes(prec, globals_rows(0.0)), u);
+        let globals = buf(
+            "globals",
+            &layout::globals_bytes(prec, globals_rows(&sys, &water, h, 0.0)),
+            u,
+        );
         let lines_buf = buf("lines", &layout::lines_bytes(prec, &sys.lines, shaders::MAX_LINES), u);
         let mut infos = vec![LineInfo::default(); shaders::MAX_LINES];
         for (i, p) in sys.lines.iter().enumerate() {
@@ -443,6 +451,7 @@ impl GpuBackend {
         let mut b = GpuBackend {
             ctx,
             fair_host: Vec::with_capacity(per_chunk * n_lines * 2 * v4 as usize),
+            globals_host: Vec::with_capacity(4 * v4 as usize),
             forces: vec![EndForces::default(); realizations * n_lines],
             sys,
             prec,
@@ -483,19 +492,12 @@ impl GpuBackend {
         self.chunks.len()
     }
 
-    fn globals_bytes(&self, t0: f64) -> Vec<u8> {
-        let sb = &self.sys.seabed;
-        let c = self.water.velocity;
-        let h = self.h;
-        layout::globals_bytes(
-            self.prec,
-            [
-                [h, 1.0 / h, t0, 0.0],
-                [c.x, c.y, c.z, 0.0],
-                [sb.stiffness, sb.damping, sb.friction, sb.friction_velocity],
-                [sb.z, 0.0, 0.0, 0.0],
-            ],
-        )
+    /// Fills `globals_host` with the `Globals` of time `t0` (the bytes of `layout::globals_bytes`:
+    /// four vec4 records) without allocating.
+    fn fill_globals(&mut self, t0: f64) {
+        self.globals_host.clear();
+        let rows = globals_rows(&self.sys, &self.water, self.h, t0);
+        layout::push_vec4s(self.prec, rows, &mut self.globals_host);
     }
 
     /// One coupling step (`stepping = false`: only the end forces of the current state).
@@ -505,7 +507,8 @@ impl GpuBackend {
         let t_start = Instant::now();
         let ctx = self.ctx.clone();
         let (dev, queue) = (&ctx.device, &ctx.queue);
-        queue.write_buffer(&self.globals, 0, &self.globals_bytes(t0));
+        self.fill_globals(t0);
+        queue.write_buffer(&self.globals, 0, &self.globals_host);
         let mut host = 0.0;
         for ch in &self.chunks {
             let th = Instant::now();
@@ -600,10 +603,9 @@ impl GpuBackend {
             for ch in &self.chunks {
                 let size = (ch.line_instances as u64 * 2 * v4) as usize;
                 let o = ch.readback_offset as usize;
-                let rows = layout::read_vec4s(self.prec, &view[o..o + size]);
-                for (i, pair) in rows.chunks_exact(2).enumerate() {
-                    let f = pair[0];
-                    let a = pair[1];
+                for i in 0..ch.line_instances as usize {
+                    let f = layout::vec4_at(self.prec, &view[o..o + size], 2 * i);
+                    let a = layout::vec4_at(self.prec, &view[o..o + size], 2 * i + 1);
                     self.forces[ch.first * n_lines + i] = EndForces {
                         fairlead: V3::new(f[0], f[1], f[2]),
                         anchor_tension: f[3],

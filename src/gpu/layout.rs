@@ -161,29 +161,32 @@ pub fn push_vec4s(prec: Precision, rows: impl IntoIterator<Item = [f64; 4]>, out
     }
 }
 
-/// Reads `vec4<real>` records.
-pub fn read_vec4s(prec: Precision, bytes: &[u8]) -> Vec<[f64; 4]> {
-    // Decoded element by element: a mapped range need not be aligned for a cast.
+/// The `i`-th `vec4<real>` record of `bytes`, decoded element by element (a mapped range need not
+/// be aligned for a cast).
+pub fn vec4_at(prec: Precision, bytes: &[u8], i: usize) -> [f64; 4] {
     match prec {
-        Precision::F32 => bytes
-            .chunks_exact(16)
-            .map(|c| {
-                let f = |i: usize| f32::from_ne_bytes([c[4 * i], c[4 * i + 1], c[4 * i + 2], c[4 * i + 3]]) as f64;
-                [f(0), f(1), f(2), f(3)]
-            })
-            .collect(),
-        Precision::F64 => bytes
-            .chunks_exact(32)
-            .map(|c| {
-                let f = |i: usize| {
-                    let mut b = [0u8; 8];
-                    b.copy_from_slice(&c[8 * i..8 * i + 8]);
-                    f64::from_ne_bytes(b)
-                };
-                [f(0), f(1), f(2), f(3)]
-            })
-            .collect(),
+        Precision::F32 => {
+            let c = &bytes[16 * i..16 * i + 16];
+            let f = |k: usize| f32::from_ne_bytes([c[4 * k], c[4 * k + 1], c[4 * k + 2], c[4 * k + 3]]) as f64;
+            [f(0), f(1), f(2), f(3)]
+        }
+        Precision::F64 => {
+            let c = &bytes[32 * i..32 * i + 32];
+            let f = |k: usize| {
+                let mut b = [0u8; 8];
+                b.copy_from_slice(&c[8 * k..8 * k + 8]);
+                f64::from_ne_bytes(b)
+            };
+            [f(0), f(1), f(2), f(3)]
+        }
     }
+}
+
+/// Reads all `vec4<real>` records.
+pub fn read_vec4s(prec: Precision, bytes: &[u8]) -> Vec<[f64; 4]> {
+    (0..bytes.len() / vec4_size(prec) as usize)
+        .map(|i| vec4_at(prec, bytes, i))
+        .collect()
 }
 
 /// Bytes of one `vec4<real>`.
