@@ -61,6 +61,36 @@ fn node_increment(p: LineReal, g: Globals, node_ref: vec4<real>, disp: vec3<real
     return central_difference_increment(incr, f, p.mass.z, added, p.mass.y, h);
 }
 
+// Where line instance `inst` (realization-major, then line) sits in the buffers.
+struct LineSlot {
+    // line within the realization, realization within the chunk
+    l: u32,
+    r: u32,
+    info: LineInfo,
+    p: LineReal,
+    // segments, first node and first element (global), first reference element
+    n: u32,
+    nb: u32,
+    eb: u32,
+    er: u32,
+}
+
+fn line_slot(inst: u32) -> LineSlot {
+    let l = inst % counts.lines_per_realization;
+    let r = inst / counts.lines_per_realization;
+    let info = infos[l];
+    return LineSlot(
+        l,
+        r,
+        info,
+        lines[l],
+        info.segments,
+        r * counts.nodes_per_realization + info.node_offset,
+        r * counts.elems_per_realization + info.elem_offset,
+        counts.nodes_per_realization + info.elem_offset,
+    );
+}
+
 var<workgroup> wd: array<vec4<real>, MAX_WG_NODES>;
 var<workgroup> wi: array<vec4<real>, MAX_WG_NODES>;
 var<workgroup> we: array<vec4<real>, MAX_WG_NODES>;
@@ -72,15 +102,14 @@ fn step_wg(@builtin(workgroup_id) wid: vec3<u32>, @builtin(num_workgroups) nwg: 
     if (inst >= counts.line_instances) {
         return;
     }
-    let l = inst % counts.lines_per_realization;
-    let r = inst / counts.lines_per_realization;
-    let info = infos[l];
-    let p = lines[l];
+    let slot = line_slot(inst);
+    let info = slot.info;
+    let p = slot.p;
     let g = globals;
-    let n = info.segments;
-    let nb = r * counts.nodes_per_realization + info.node_offset;
-    let eb = r * counts.elems_per_realization + info.elem_offset;
-    let er = counts.nodes_per_realization + info.elem_offset;
+    let n = slot.n;
+    let nb = slot.nb;
+    let eb = slot.eb;
+    let er = slot.er;
     for (var j = lid; j <= n; j += WG_SIZE) {
         wd[j] = nodes[2u * (nb + j)];
         wi[j] = nodes[2u * (nb + j) + 1u];
@@ -194,15 +223,14 @@ fn end_forces(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgr
     if (inst >= counts.line_instances) {
         return;
     }
-    let l = inst % counts.lines_per_realization;
-    let r = inst / counts.lines_per_realization;
-    let info = infos[l];
-    let p = lines[l];
+    let slot = line_slot(inst);
+    let info = slot.info;
+    let p = slot.p;
     let g = globals;
-    let n = info.segments;
-    let nb = r * counts.nodes_per_realization + info.node_offset;
-    let eb = r * counts.elems_per_realization + info.elem_offset;
-    let er = counts.nodes_per_realization + info.elem_offset;
+    let n = slot.n;
+    let nb = slot.nb;
+    let eb = slot.eb;
+    let er = slot.er;
     let inv_h = g.step.y;
     // Top element (copy of its state: evaluating must not advance it).
     let dn = nodes[2u * (nb + n)].xyz;

@@ -6,11 +6,10 @@
 use crate::backend::LineBackend;
 use crate::case::spec::BackendChoice;
 use crate::case::Case;
-use crate::gpu::backend::{GpuBackend, GpuOptions, GpuTimings, Kernel};
+use crate::gpu::backend::{GpuOptions, GpuTimings, Kernel};
 use crate::gpu::{GpuContext, Precision};
-use crate::line::state::BatchState;
 use crate::motion::Pose;
-use crate::run::{cpu_backend, fairleads, initial_statics};
+use crate::run::{cpu_backend, fairleads, gpu_backend, initial_statics};
 use crate::vec3::V3;
 use crate::Error;
 use serde::Serialize;
@@ -177,23 +176,14 @@ pub fn sweep(case: &Case, plan: &BenchPlan) -> Result<Vec<BenchRow>, Error> {
                 continue;
             }
             for &r in &plan.realizations {
-                let make = |profile: bool| -> Result<GpuBackend, Error> {
-                    let state = BatchState::at_rest(&case.system, &st.positions, r);
+                let make = |profile: bool| {
                     let opts = GpuOptions {
                         precision: p,
                         kernel: plan.kernel,
                         profile,
                         ..Default::default()
                     };
-                    GpuBackend::new(
-                        ctx.clone(),
-                        case.system.clone(),
-                        &state,
-                        case.water,
-                        case.mooring.h,
-                        case.mooring.substeps,
-                        opts,
-                    )
+                    gpu_backend(case, &st, r, ctx.clone(), opts)
                 };
                 let (steps, wall) = best(plan.repeat, || {
                     let mut b = make(false)?;

@@ -106,20 +106,16 @@ pub fn select_backend(
             ctx.adapter.name
         )));
     }
-    let state = BatchState::at_rest(&case.system, &st.positions, realizations);
-    let opts = GpuOptions {
-        precision,
-        ..Default::default()
-    };
     let adapter = ctx.adapter.clone();
-    let b = GpuBackend::new(
+    let b = gpu_backend(
+        case,
+        st,
+        realizations,
         ctx,
-        case.system.clone(),
-        &state,
-        case.water,
-        case.mooring.h,
-        case.mooring.substeps,
-        opts,
+        GpuOptions {
+            precision,
+            ..Default::default()
+        },
     )?;
     Ok(Selected {
         backend: Box::new(b),
@@ -158,6 +154,26 @@ pub fn cpu_backend(case: &Case, st: &Statics, realizations: usize) -> CpuBackend
         case.water,
         case.mooring.h,
         case.mooring.substeps,
+    )
+}
+
+/// A GPU backend for `realizations` copies of the case's static state `st` on `ctx`.
+pub fn gpu_backend(
+    case: &Case,
+    st: &Statics,
+    realizations: usize,
+    ctx: Arc<GpuContext>,
+    opts: GpuOptions,
+) -> Result<GpuBackend, Error> {
+    let state = BatchState::at_rest(&case.system, &st.positions, realizations);
+    GpuBackend::new(
+        ctx,
+        case.system.clone(),
+        &state,
+        case.water,
+        case.mooring.h,
+        case.mooring.substeps,
+        opts,
     )
 }
 

@@ -10,7 +10,6 @@ use vfmoor::backend::LineBackend;
 use vfmoor::case::Case;
 use vfmoor::gpu::backend::{GpuBackend, GpuOptions, Kernel};
 use vfmoor::gpu::{GpuContext, Precision};
-use vfmoor::line::state::BatchState;
 use vfmoor::motion::Pose;
 use vfmoor::run::{cpu_backend, fairleads, initial_statics};
 use vfmoor::vec3::V3;
@@ -62,18 +61,7 @@ fn series(
 }
 
 fn gpu_backend(ctx: &Arc<GpuContext>, case: &Case, r: usize, opts: GpuOptions) -> GpuBackend {
-    let st = initial_statics(case).unwrap();
-    let state = BatchState::at_rest(&case.system, &st.positions, r);
-    GpuBackend::new(
-        ctx.clone(),
-        case.system.clone(),
-        &state,
-        case.water,
-        case.mooring.h,
-        case.mooring.substeps,
-        opts,
-    )
-    .unwrap()
+    vfmoor::run::gpu_backend(case, &initial_statics(case).unwrap(), r, ctx.clone(), opts).unwrap()
 }
 
 fn opts(p: Precision) -> GpuOptions {
@@ -81,18 +69,6 @@ fn opts(p: Precision) -> GpuOptions {
         precision: p,
         ..Default::default()
     }
-}
-
-fn stats(x: &[f64]) -> [f64; 4] {
-    let n = x.len() as f64;
-    let mean = x.iter().sum::<f64>() / n;
-    let std = (x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n).sqrt();
-    [
-        x.iter().cloned().fold(f64::MIN, f64::max),
-        x.iter().cloned().fold(f64::MAX, f64::min),
-        mean,
-        std,
-    ]
 }
 
 fn max_rel(a: &[Vec<f64>], b: &[Vec<f64>]) -> f64 {

@@ -19,18 +19,6 @@ fn read_csv(path: &std::path::Path) -> (Vec<String>, Vec<Vec<f64>>) {
     (header, rows)
 }
 
-fn stats(x: &[f64]) -> [f64; 4] {
-    let n = x.len() as f64;
-    let mean = x.iter().sum::<f64>() / n;
-    let std = (x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n).sqrt();
-    [
-        x.iter().cloned().fold(f64::MIN, f64::max),
-        x.iter().cloned().fold(f64::MAX, f64::min),
-        mean,
-        std,
-    ]
-}
-
 #[test]
 fn case_b_matches_moordyn() {
     let case = case("oc3_mooring.toml", &[]);

@@ -114,3 +114,16 @@ impl Rng {
         }
     }
 }
+
+/// Max, min, mean and (population) std of a series.
+pub fn stats(x: &[f64]) -> [f64; 4] {
+    let n = x.len() as f64;
+    let mean = x.iter().sum::<f64>() / n;
+    let std = (x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n).sqrt();
+    [
+        x.iter().cloned().fold(f64::MIN, f64::max),
+        x.iter().cloned().fold(f64::MAX, f64::min),
+        mean,
+        std,
+    ]
+}
