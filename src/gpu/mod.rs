@@ -98,6 +98,11 @@ impl GpuContext {
     /// Picks an adapter: real GPUs first (discrete, then integrated, then virtual); a CPU-type
     /// adapter only if `allow_software`. Requests `SHADER_F64` when the adapter has it.
     pub fn new(allow_software: bool) -> Result<GpuContext, Error> {
+        // Mesa prints "XDG_RUNTIME_DIR is invalid" on every probe when it is unset (headless
+        // machines, CI); any writable folder silences it (gpu-notes.md).
+        if std::env::var_os("XDG_RUNTIME_DIR").is_none() {
+            std::env::set_var("XDG_RUNTIME_DIR", std::env::temp_dir());
+        }
         let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle_from_env());
         let adapters = pollster::block_on(instance.enumerate_adapters(wgpu::Backends::all()));
         let rank = |t: wgpu::DeviceType| match t {
