@@ -25,5 +25,6 @@ pub mod physics;
 pub mod run;
 pub mod statics;
 pub mod vec3;
+pub mod waves;
 
 pub use error::{Error, Result};
