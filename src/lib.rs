@@ -15,6 +15,7 @@
 pub mod backend;
 pub mod bench;
 pub mod case;
+pub mod coupled;
 pub mod error;
 pub mod gpu;
 pub mod kinematics;
@@ -22,6 +23,7 @@ pub mod line;
 pub mod motion;
 pub mod output;
 pub mod physics;
+pub mod platform;
 pub mod run;
 pub mod statics;
 pub mod vec3;

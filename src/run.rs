@@ -179,6 +179,9 @@ pub fn gpu_backend(
 
 /// Runs a case to completion, or to its first failure with everything so far on disk.
 pub fn run(case: &Case, opts: &RunOptions) -> Result<RunReport, Error> {
+    if let Some(cp) = &case.coupled {
+        return crate::coupled::run(case, cp, opts);
+    }
     let t_total = Instant::now();
     std::fs::create_dir_all(&opts.out_dir).map_err(|e| Error::io(&opts.out_dir, e))?;
     let ts_path = opts.out_dir.join("timeseries.csv");

@@ -6,7 +6,7 @@
 //! against 2.5e7 node-steps/s serial); only smaller batches run serially.
 
 use super::LineBackend;
-use crate::kinematics::UniformCurrent;
+use crate::kinematics::{UniformCurrent, WaterKinematics};
 use crate::line::kernel::{end_forces, step_line, EndForces, NonFinite, StepSpan};
 use crate::line::state::BatchState;
 use crate::line::MooringSystem;
@@ -17,10 +17,10 @@ use rayon::prelude::*;
 /// Node-steps per coupling step from which lines are stepped in parallel.
 pub const PARALLEL_MIN_NODE_STEPS: usize = 256;
 
-pub struct CpuBackend {
+pub struct CpuBackend<W: WaterKinematics = UniformCurrent> {
     sys: MooringSystem,
     state: BatchState,
-    water: UniformCurrent,
+    water: W,
     h: f64,
     substeps: usize,
     forces: Vec<EndForces>,
@@ -28,9 +28,9 @@ pub struct CpuBackend {
     pub parallel: bool,
 }
 
-impl CpuBackend {
+impl<W: WaterKinematics> CpuBackend<W> {
     /// A backend starting from `state` with mooring step `h` and `substeps` per coupling step.
-    pub fn new(sys: MooringSystem, state: BatchState, water: UniformCurrent, h: f64, substeps: usize) -> CpuBackend {
+    pub fn new(sys: MooringSystem, state: BatchState, water: W, h: f64, substeps: usize) -> CpuBackend<W> {
         let work = state.x.len() * substeps;
         let mut b = CpuBackend {
             forces: vec![EndForces::default(); state.realizations * sys.lines.len()],
@@ -60,7 +60,7 @@ impl CpuBackend {
     }
 }
 
-impl LineBackend for CpuBackend {
+impl<W: WaterKinematics> LineBackend for CpuBackend<W> {
     fn description(&self) -> String {
         let threads = if self.parallel { rayon::current_num_threads() } else { 1 };
         format!("cpu f64, {threads} thread{}", if threads == 1 { "" } else { "s" })

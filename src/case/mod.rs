@@ -10,8 +10,10 @@ use crate::line::stability::{auto_substeps, stable_step, StepLimit, AUTO_FRACTIO
 use crate::line::{Environment, LineInput, LineParams, MooringSystem};
 use crate::motion::{Motion, Sinusoid, DOF_NAMES};
 use crate::physics::seabed::SeabedParams;
+use crate::platform::model::PlatformModel;
 use crate::statics::StaticsOptions;
 use crate::vec3::V3;
+use crate::waves::Waves;
 use crate::Error;
 use spec::{CaseFile, MooringDt, SinusoidSpec};
 use std::path::{Path, PathBuf};
@@ -47,6 +49,17 @@ pub struct Case {
     pub output_every: usize,
     pub mooring: MooringStep,
     pub statics: StaticsOptions,
+    /// The floating platform and its sea, for a coupled run.
+    pub coupled: Option<Coupled>,
+}
+
+/// A coupled case: the platform model, the sea and the initial offsets.
+#[derive(Clone, Debug)]
+pub struct Coupled {
+    pub model: PlatformModel,
+    pub waves: Waves,
+    /// Initial offsets surge, sway, heave [m], roll, pitch, yaw [deg].
+    pub initial: [f64; 6],
 }
 
 impl Case {
@@ -218,7 +231,12 @@ fn validate(spec: CaseFile, file: &Path) -> Result<Case, Error> {
     }
 
     let motion = resolve_motion(&spec, file)?;
-    let pose0 = motion.pose_at(0.0);
+    let i = &spec.initial;
+    let pose0 = if spec.platform.is_some() {
+        crate::motion::Pose::from_dofs_deg([i.surge, i.sway, i.heave, i.roll, i.pitch, i.yaw])
+    } else {
+        motion.pose_at(0.0)
+    };
     if spec.lines.is_empty() {
         return Err(Error::input(file, "lines", "is empty", "add a [[lines]] table"));
     }
@@ -305,7 +323,17 @@ fn validate(spec: CaseFile, file: &Path) -> Result<Case, Error> {
         st.max_time,
         "pseudo-time limit in s, e.g. 1000",
     )?;
+    let coupled = resolve_coupled(&spec, &env, file)?;
+    if coupled.is_some() && spec.motion.is_some() {
+        return Err(Error::input(
+            file,
+            "motion",
+            "is given with a [platform]: the platform's motion is computed",
+            "remove [motion] (prescribed motion) or [platform] (coupled run)",
+        ));
+    }
     Ok(Case {
+        coupled,
         path: file.to_path_buf(),
         water: UniformCurrent { velocity: env.current },
         system,
@@ -630,4 +658,179 @@ pub fn describe(c: &Case) -> String {
         }
     );
     s
+}
+
+fn resolve_coupled(spec: &CaseFile, env: &Environment, file: &Path) -> Result<Option<Coupled>, Error> {
+    use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
+    let Some(p) = &spec.platform else { return Ok(None) };
+    if spec.bodies.is_empty() {
+        return Err(Error::input(
+            file,
+            "bodies",
+            "is empty but [platform] is given",
+            "list the platform, tower, nacelle and rotor as [[bodies]]",
+        ));
+    }
+    let mut comps = Vec::new();
+    for (i, b) in spec.bodies.iter().enumerate() {
+        positive(file, &format!("bodies[{i}].mass"), b.mass, "mass in kg")?;
+        for (k, v) in b.inertia.iter().enumerate() {
+            non_negative(
+                file,
+                &format!("bodies[{i}].inertia[{k}]"),
+                *v,
+                "inertia about the body's own centre of mass in kg m2",
+            )?;
+        }
+        comps.push(crate::platform::mass::Component {
+            name: b.name.clone(),
+            mass: b.mass,
+            cm: Vector3::from(b.cm),
+            inertia: Matrix3::from_diagonal(&Vector3::from(b.inertia)),
+        });
+    }
+    positive(
+        file,
+        "platform.displaced_volume",
+        p.displaced_volume,
+        "displaced volume in m3",
+    )?;
+    let mut strips = Vec::new();
+    for (i, m) in p.morison.iter().enumerate() {
+        let k = |f: &str| format!("platform.morison[{i}].{f}");
+        if m.z_top <= m.z_bottom {
+            return Err(Error::input(
+                file,
+                k("z_top"),
+                format!("= {} is not above z_bottom = {}", m.z_top, m.z_bottom),
+                "give the section's top above its bottom",
+            ));
+        }
+        positive(file, &k("diameter"), m.diameter, "diameter in m")?;
+        positive(file, &k("strip_length"), m.strip_length, "strip length in m")?;
+        let span = m.z_top - m.z_bottom;
+        let n = (span / m.strip_length - 1e-9).ceil().max(1.0) as usize;
+        let (d_top, d_bot) = (m.diameter, m.diameter_bottom.unwrap_or(m.diameter));
+        for j in 0..n {
+            let z = m.z_top - (j as f64 + 0.5) * span / n as f64;
+            let s = (m.z_top - z) / span;
+            strips.push(crate::platform::model::Strip {
+                z,
+                length: span / n as f64,
+                diameter: d_top + s * (d_bot - d_top),
+                cd: m.cd,
+                ca: m.ca,
+            });
+        }
+    }
+    let rotor = match &spec.rotor {
+        None => None,
+        Some(r) => {
+            positive(file, "rotor.diameter", r.diameter, "rotor diameter in m")?;
+            non_negative(file, "rotor.spin_inertia", r.spin_inertia, "spin inertia in kg m2")?;
+            let ct_table: Vec<(f64, f64)> = match &r.ct_table {
+                Some(t) => t.iter().map(|a| (a[0], a[1])).collect(),
+                None => crate::platform::nrel5mw::CT_TABLE.to_vec(),
+            };
+            if ct_table.windows(2).any(|w| w[1].0 <= w[0].0) {
+                return Err(Error::input(
+                    file,
+                    "rotor.ct_table",
+                    "wind speeds do not increase",
+                    "sort the table by strictly increasing wind speed",
+                ));
+            }
+            Some(crate::platform::model::Rotor {
+                hub: Vector3::from(r.hub),
+                diameter: r.diameter,
+                spin_inertia: r.spin_inertia,
+                speed: r.rpm * std::f64::consts::PI / 30.0,
+                ct_table,
+                rho_air: r.rho_air,
+            })
+        }
+    };
+    let wind = spec.wind.as_ref().map(|w| {
+        let d = w.direction.to_radians();
+        Vector3::new(w.speed * d.cos(), w.speed * d.sin(), 0.0)
+    });
+    let current = env.current;
+    let waves = match &spec.waves {
+        None => Waves::still(env.depth, current),
+        Some(w) => {
+            let need = |v: Option<f64>, key: &str, what: &str| {
+                v.filter(|x| *x > 0.0).ok_or_else(|| {
+                    Error::input(
+                        file,
+                        format!("waves.{key}"),
+                        format!("is missing or not positive for kind = \"{}\"", w.kind),
+                        format!("give the {what}"),
+                    )
+                })
+            };
+            match w.kind.as_str() {
+                "still" => Waves::still(env.depth, current),
+                "regular" => Waves::regular(
+                    need(w.height, "height", "wave height in m")?,
+                    need(w.period, "period", "wave period in s")?,
+                    w.direction,
+                    env.depth,
+                    env.gravity,
+                    w.ramp,
+                    current,
+                ),
+                "jonswap" => {
+                    if w.components == 0 {
+                        return Err(Error::input(
+                            file,
+                            "waves.components",
+                            "= 0",
+                            "use 100 or more components",
+                        ));
+                    }
+                    Waves::jonswap(
+                        need(w.hs, "hs", "significant wave height in m")?,
+                        need(w.tp, "tp", "peak period in s")?,
+                        w.gamma,
+                        w.components,
+                        w.seed,
+                        w.direction,
+                        env.depth,
+                        env.gravity,
+                        w.ramp,
+                        current,
+                    )
+                }
+                k => {
+                    return Err(Error::input(
+                        file,
+                        "waves.kind",
+                        format!("\"{k}\" is not a wave kind"),
+                        "use \"still\", \"regular\" or \"jonswap\"",
+                    ))
+                }
+            }
+        }
+    };
+    let mass = crate::platform::mass::assemble(&comps);
+    let added_mass = PlatformModel::strip_added_mass(&strips, env.rho_water);
+    let model = PlatformModel {
+        mass,
+        rho_water: env.rho_water,
+        gravity: env.gravity,
+        displaced_volume: p.displaced_volume,
+        c_hs: Matrix6::from_diagonal(&Vector6::from(p.hydrostatic_stiffness)),
+        k_extra: Matrix6::from_diagonal(&Vector6::from(p.extra_stiffness)),
+        b_damp: Matrix6::from_diagonal(&Vector6::from(p.linear_damping)),
+        strips,
+        rotor,
+        wind,
+        added_mass,
+    };
+    let i = &spec.initial;
+    Ok(Some(Coupled {
+        model,
+        waves,
+        initial: [i.surge, i.sway, i.heave, i.roll, i.pitch, i.yaw],
+    }))
 }

@@ -1,0 +1,6 @@
+//! The floating platform: rigid-body kinematics and mass properties (method.md sections 2 and 4).
+
+pub mod kinematics;
+pub mod mass;
+pub mod model;
+pub mod nrel5mw;

@@ -1,0 +1,262 @@
+//! The 6-DOF rigid platform (method.md section 2): external loads, each its own function, and the
+//! collected equations of motion M_s(X) X_ddot + C_s X_dot + K_s X = F_all advanced by the central
+//! difference of Eq. 52. All loads are in the body frame about the reference point O_t.
+
+use super::kinematics::{gyroscopic_moment, l_dot, l_matrix, skew, t_gb};
+use super::mass::MassProperties;
+use crate::kinematics::WaterKinematics;
+use crate::waves::Waves;
+use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
+
+/// A Morison strip on the spar axis (body z).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Strip {
+    /// Strip centre height on the axis [m], body frame.
+    pub z: f64,
+    /// Length [m].
+    pub length: f64,
+    /// Diameter [m].
+    pub diameter: f64,
+    pub cd: f64,
+    pub ca: f64,
+}
+
+/// Rotor and aerodynamic thrust.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Rotor {
+    /// Hub position in the body frame [m] (thrust acts there, along body x: shaft tilt ignored).
+    pub hub: Vector3<f64>,
+    /// Rotor diameter [m].
+    pub diameter: f64,
+    /// Spin inertia J_rxx [kg m^2].
+    pub spin_inertia: f64,
+    /// Rotor speed [rad/s].
+    pub speed: f64,
+    /// (wind speed relative to the hub along the shaft [m/s], C_T) table, increasing speed.
+    pub ct_table: Vec<(f64, f64)>,
+    /// Air density [kg/m^3].
+    pub rho_air: f64,
+}
+
+/// Everything the platform equations need, in SI units.
+#[derive(Clone, Debug)]
+pub struct PlatformModel {
+    pub mass: MassProperties,
+    pub rho_water: f64,
+    pub gravity: f64,
+    /// Displaced volume at rest V0 [m^3].
+    pub displaced_volume: f64,
+    /// Linear hydrostatic restoring matrix C_hs (buoyancy part) about O_t.
+    pub c_hs: Matrix6<f64>,
+    /// Additional linear stiffness (e.g. the OC3 yaw spring).
+    pub k_extra: Matrix6<f64>,
+    /// Additional linear damping B_damp.
+    pub b_damp: Matrix6<f64>,
+    pub strips: Vec<Strip>,
+    pub rotor: Option<Rotor>,
+    /// Steady wind velocity [m/s], global; `None`: no aerodynamic load at all.
+    pub wind: Option<Vector3<f64>>,
+    /// Added-mass matrix mu_inf from the submerged strips at rest (body frame, for [a; w_dot]).
+    pub added_mass: Matrix6<f64>,
+}
+
+/// Linear interpolation in a sorted (x, y) table, held constant outside.
+pub fn interpolate(table: &[(f64, f64)], x: f64) -> f64 {
+    match table.iter().position(|&(xi, _)| xi > x) {
+        None => table.last().map(|t| t.1).unwrap_or(0.0),
+        Some(0) => table[0].1,
+        Some(i) => {
+            let (x0, y0) = table[i - 1];
+            let (x1, y1) = table[i];
+            y0 + (y1 - y0) * (x - x0) / (x1 - x0)
+        }
+    }
+}
+
+fn block(t: &Matrix3<f64>) -> Matrix6<f64> {
+    let mut b = Matrix6::zeros();
+    b.fixed_view_mut::<3, 3>(0, 0).copy_from(t);
+    b.fixed_view_mut::<3, 3>(3, 3).copy_from(t);
+    b
+}
+
+fn split(v: &Vector6<f64>) -> (Vector3<f64>, Vector3<f64>) {
+    (Vector3::new(v[0], v[1], v[2]), Vector3::new(v[3], v[4], v[5]))
+}
+
+fn join(f: Vector3<f64>, m: Vector3<f64>) -> Vector6<f64> {
+    Vector6::new(f.x, f.y, f.z, m.x, m.y, m.z)
+}
+
+impl PlatformModel {
+    /// mu_inf from the strips submerged at rest: per strip, rho Ca A l (I - e e^T) on the strip's
+    /// own acceleration a + w_dot x r, with its moment about O_t (method.md section 2).
+    pub fn strip_added_mass(strips: &[Strip], rho: f64) -> Matrix6<f64> {
+        let mut mu = Matrix6::zeros();
+        let p = Matrix3::from_diagonal(&Vector3::new(1.0, 1.0, 0.0));
+        for s in strips.iter().filter(|s| s.z < 0.0) {
+            let ma = rho * s.ca * std::f64::consts::PI * s.diameter * s.diameter / 4.0 * s.length;
+            let r = skew(&Vector3::new(0.0, 0.0, s.z));
+            // Strip acceleration = a - [r]x w_dot.
+            let fa = p * ma;
+            let fw = -(p * r) * ma;
+            for (i, j, blk) in [(0, 0, fa), (0, 3, fw), (3, 0, r * fa), (3, 3, r * fw)] {
+                let mut v = mu.fixed_view_mut::<3, 3>(i, j);
+                v += blk;
+            }
+        }
+        mu
+    }
+
+    /// Gravity at the centre of mass (Eq. 44).
+    pub fn gravity_load(&self, t: &Matrix3<f64>) -> Vector6<f64> {
+        let f = t * Vector3::new(0.0, 0.0, -self.mass.mass * self.gravity);
+        join(f, self.mass.cm.cross(&f))
+    }
+
+    /// Constant buoyancy of the hydrostatic load (Eq. 38); the restoring part is K_s.
+    pub fn buoyancy_load(&self, t: &Matrix3<f64>) -> Vector6<f64> {
+        join(
+            t * Vector3::new(0.0, 0.0, self.rho_water * self.gravity * self.displaced_volume),
+            Vector3::zeros(),
+        )
+    }
+
+    /// Morison strip theory on the relative velocity (Eqs. 40-43), normal to the spar axis, over
+    /// the submerged strips: excitation by the water's acceleration and drag. The added mass of
+    /// the body's own acceleration is on the left-hand side (mu_inf).
+    pub fn morison_load(
+        &self,
+        t: &Matrix3<f64>,
+        x: &Vector3<f64>,
+        v: &Vector3<f64>,
+        w: &Vector3<f64>,
+        waves: &Waves,
+        time: f64,
+    ) -> Vector6<f64> {
+        let tt = t.transpose();
+        let e = tt * Vector3::z();
+        let (mut f, mut m) = (Vector3::<f64>::zeros(), Vector3::<f64>::zeros());
+        for s in &self.strips {
+            let rb = Vector3::new(0.0, 0.0, s.z);
+            let pos = x + tt * rb;
+            if pos.z >= 0.0 {
+                continue;
+            }
+            let vel = v + tt * w.cross(&rb);
+            let (u, du) = waves.at(crate::vec3::V3::new(pos.x, pos.y, pos.z), time);
+            let (u, du) = (Vector3::new(u.x, u.y, u.z), Vector3::new(du.x, du.y, du.z));
+            let vr = u - vel;
+            let vn = vr - e * vr.dot(&e);
+            let an = du - e * du.dot(&e);
+            let area = std::f64::consts::PI * s.diameter * s.diameter / 4.0;
+            let fg = (an * (self.rho_water * (1.0 + s.ca) * area)
+                + vn * (0.5 * self.rho_water * s.cd * s.diameter * vn.norm()))
+                * s.length;
+            let fb = t * fg;
+            f += fb;
+            m += rb.cross(&fb);
+        }
+        join(f, m)
+    }
+
+    /// Aerodynamic thrust (Eq. 37) along the shaft from the wind relative to the hub, and its
+    /// moment about O_t. Returns the load and the thrust [N].
+    pub fn thrust_load(&self, t: &Matrix3<f64>, v: &Vector3<f64>, w: &Vector3<f64>) -> (Vector6<f64>, f64) {
+        let (Some(r), Some(wind)) = (&self.rotor, self.wind) else {
+            return (Vector6::zeros(), 0.0);
+        };
+        let hub_vel = t * v + w.cross(&r.hub);
+        let u_rel = (t * wind - hub_vel).x;
+        let area = std::f64::consts::PI * r.diameter * r.diameter / 4.0;
+        let thrust = 0.5 * r.rho_air * area * u_rel * u_rel.abs() * interpolate(&r.ct_table, u_rel.abs());
+        let f = Vector3::new(thrust, 0.0, 0.0);
+        (join(f, r.hub.cross(&f)), thrust)
+    }
+
+    /// Mass matrix M_s(X) of the body-frame equations in the generalized coordinates, added mass
+    /// included: rows [force; moment], columns [x_ddot; theta_ddot].
+    pub fn mass_matrix(&self, t: &Matrix3<f64>, l: &Matrix3<f64>) -> Matrix6<f64> {
+        let m = self.mass.mass;
+        let rc = skew(&self.mass.cm);
+        let mut ms = Matrix6::zeros();
+        ms.fixed_view_mut::<3, 3>(0, 0).copy_from(&(t * m));
+        ms.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-(rc * l) * m));
+        ms.fixed_view_mut::<3, 3>(3, 0).copy_from(&(rc * t * m));
+        ms.fixed_view_mut::<3, 3>(3, 3).copy_from(&(self.mass.inertia * l));
+        // Added mass acts on [a; w_dot] = blockdiag(T, L) X_ddot + [0; L_dot theta_dot].
+        let mut tl = Matrix6::zeros();
+        tl.fixed_view_mut::<3, 3>(0, 0).copy_from(t);
+        tl.fixed_view_mut::<3, 3>(3, 3).copy_from(l);
+        ms + self.added_mass * tl
+    }
+}
+
+/// Loads on the platform at one instant, for outputs.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct PlatformLoads {
+    pub thrust: f64,
+}
+
+/// State of the platform integrator: X^n and X^{n-1} (surge, sway, heave [m]; roll, pitch, yaw
+/// [rad]).
+#[derive(Clone, Debug)]
+pub struct PlatformState {
+    pub x: Vector6<f64>,
+    pub x_prev: Vector6<f64>,
+}
+
+impl PlatformModel {
+    /// One central-difference step (Eq. 52) of length `h` at time `time` with the mooring load
+    /// `mooring` (global frame, force and moment about O_t). Returns X^{n+1} and the loads.
+    pub fn step(
+        &self,
+        st: &PlatformState,
+        h: f64,
+        time: f64,
+        waves: &Waves,
+        mooring: &Vector6<f64>,
+    ) -> (Vector6<f64>, PlatformLoads) {
+        let x = st.x;
+        // Lagged velocity, as for the lines (explicit scheme).
+        let xd = (st.x - st.x_prev) / h;
+        let (pos, ang) = split(&x);
+        let (vel, ang_d) = split(&xd);
+        let t = t_gb(ang[0], ang[1], ang[2]);
+        let l = l_matrix(ang[1], ang[2]);
+        let ld = l_dot(ang[1], ang[2], ang_d[1], ang_d[2]);
+        let w = l * ang_d;
+        let tb = block(&t);
+        let ms = self.mass_matrix(&t, &l);
+        let cs = tb * self.b_damp;
+        let ks = tb * (self.c_hs + self.k_extra);
+        // Velocity terms of the Newton-Euler equations moved to the right-hand side.
+        let m = self.mass.mass;
+        let rc = self.mass.cm;
+        let wld = ld * ang_d;
+        let f_inertia = -(w.cross(&w.cross(&rc)) * m) + rc.cross(&wld) * m;
+        let j = self.mass.inertia;
+        let mut m_inertia = -(j * wld) - w.cross(&(j * w));
+        let mut thrust = 0.0;
+        if let Some(r) = &self.rotor {
+            let jr = Matrix3::from_diagonal(&Vector3::new(r.spin_inertia, 0.0, 0.0));
+            m_inertia -= gyroscopic_moment(&jr, &w, r.speed, 0.0);
+        }
+        let added_vel = self.added_mass * join(Vector3::zeros(), wld);
+        let (f_thr, th) = self.thrust_load(&t, &vel, &w);
+        thrust += th;
+        // Mooring load: global -> body.
+        let (mf, mm) = split(mooring);
+        let moor = join(t * mf, t * mm);
+        let f_all = join(f_inertia, m_inertia) - added_vel
+            + self.gravity_load(&t)
+            + self.buoyancy_load(&t)
+            + self.morison_load(&t, &pos, &vel, &w, waves, time)
+            + f_thr
+            + moor;
+        let a = ms + cs * (h / 2.0);
+        let rhs = f_all * (h * h) - (ms - cs * (h / 2.0)) * st.x_prev - (ks * (h * h) - ms * 2.0) * x;
+        let next = a.lu().solve(&rhs).unwrap_or(x);
+        (next, PlatformLoads { thrust })
+    }
+}
