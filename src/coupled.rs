@@ -5,7 +5,7 @@
 
 use crate::backend::cpu::CpuBackend;
 use crate::backend::LineBackend;
-use crate::case::spec::BackendChoice;
+use crate::case::spec::{BackendChoice, KinematicsRefresh};
 use crate::case::{Case, Coupled};
 use crate::line::kernel::EndForces;
 use crate::line::state::BatchState;
@@ -88,16 +88,15 @@ pub fn run(case: &Case, cp: &Coupled, opts: &RunOptions) -> Result<RunReport, Er
         });
     } else if !still {
         let state = BatchState::at_rest(&case.system, &st.positions, 1);
-        (
-            Box::new(CpuBackend::new(
-                case.system.clone(),
-                state,
-                cp.waves.clone(),
-                case.mooring.h,
-                case.mooring.substeps,
-            )),
-            None,
-        )
+        let mut b = CpuBackend::new(
+            case.system.clone(),
+            state,
+            cp.waves.clone(),
+            case.mooring.h,
+            case.mooring.substeps,
+        );
+        b.hold_kinematics = case.spec.simulation.kinematics == KinematicsRefresh::Coupling;
+        (Box::new(b), None)
     } else {
         let sel = select_backend(case, &st, 1, choice, precision, None)?;
         if let Some(n) = &sel.note {

@@ -10,6 +10,36 @@ pub trait WaterKinematics: Send + Sync {
 
     /// Velocity and acceleration of the water at `x` [m] (global frame) at time `t` [s].
     fn at(&self, x: V3, t: f64) -> (V3, V3);
+
+    /// The same at node `node` of the line being stepped (a table of held values may answer by
+    /// index; the default evaluates at `x`).
+    #[inline(always)]
+    fn at_node(&self, node: usize, x: V3, t: f64) -> (V3, V3) {
+        let _ = node;
+        self.at(x, t)
+    }
+}
+
+/// Kinematics held over a coupling step: evaluated once per node at the step's start (node
+/// positions held) and looked up by node index in every substep.
+#[derive(Clone, Copy, Debug)]
+pub struct Held<'a> {
+    pub velocity: &'a [V3],
+    pub acceleration: &'a [V3],
+}
+
+impl WaterKinematics for Held<'_> {
+    const ACCELERATES: bool = true;
+
+    fn at(&self, _x: V3, _t: f64) -> (V3, V3) {
+        // Only reached through at_node in the kernels.
+        (V3::ZERO, V3::ZERO)
+    }
+
+    #[inline(always)]
+    fn at_node(&self, node: usize, _x: V3, _t: f64) -> (V3, V3) {
+        (self.velocity[node], self.acceleration[node])
+    }
 }
 
 /// Uniform, steady current (zero for still water).

@@ -6,7 +6,7 @@
 //! against 2.5e7 node-steps/s serial); only smaller batches run serially.
 
 use super::LineBackend;
-use crate::kinematics::{UniformCurrent, WaterKinematics};
+use crate::kinematics::{Held, UniformCurrent, WaterKinematics};
 use crate::line::kernel::{end_forces, step_line, EndForces, NonFinite, StepSpan};
 use crate::line::state::BatchState;
 use crate::line::MooringSystem;
@@ -26,6 +26,11 @@ pub struct CpuBackend<W: WaterKinematics = UniformCurrent> {
     forces: Vec<EndForces>,
     /// Whether to use rayon (set from the batch size; tests may force it).
     pub parallel: bool,
+    /// Evaluate time-varying water kinematics once per coupling step, with node positions held
+    /// (default), instead of at every substep.
+    pub hold_kinematics: bool,
+    held_u: Vec<V3>,
+    held_a: Vec<V3>,
 }
 
 impl<W: WaterKinematics> CpuBackend<W> {
@@ -40,6 +45,9 @@ impl<W: WaterKinematics> CpuBackend<W> {
             h,
             substeps,
             parallel: work >= PARALLEL_MIN_NODE_STEPS && rayon::current_num_threads() > 1,
+            hold_kinematics: true,
+            held_u: Vec::new(),
+            held_a: Vec::new(),
         };
         b.update_forces(0.0);
         b
@@ -82,7 +90,18 @@ impl<W: WaterKinematics> LineBackend for CpuBackend<W> {
         let n_lines = self.sys.lines.len();
         assert_eq!(fair_from.len(), self.state.realizations * n_lines);
         assert_eq!(fair_to.len(), fair_from.len());
+        let hold = W::ACCELERATES && self.hold_kinematics;
+        if hold {
+            // Kinematics at the start of the coupling step, node positions held.
+            self.held_u.resize(self.state.x.len(), V3::ZERO);
+            self.held_a.resize(self.state.x.len(), V3::ZERO);
+            for ((x, u), a) in self.state.x.iter().zip(&mut self.held_u).zip(&mut self.held_a) {
+                (*u, *a) = self.water.at(*x, t0);
+            }
+        }
         let (sys, water, h, k) = (&self.sys, &self.water, self.h, self.substeps);
+        let (held_u, held_a) = (&self.held_u, &self.held_a);
+        let npr = sys.nodes_per_realization();
         let run = |(idx, mut line): (usize, crate::line::state::LineMut<'_>)| -> Result<(), (usize, NonFinite)> {
             let li = idx % n_lines;
             let p = &sys.lines[li];
@@ -94,7 +113,18 @@ impl<W: WaterKinematics> LineBackend for CpuBackend<W> {
                 fair_to: fair_to[idx],
                 xi: p.xi,
             };
-            step_line(p, &sys.seabed, water, &mut line, &span).map_err(|e| (idx, e))
+            let r = if hold {
+                let n0 = (idx / n_lines) * npr + sys.node_offset[li];
+                let range = n0..n0 + p.nodes();
+                let held = Held {
+                    velocity: &held_u[range.clone()],
+                    acceleration: &held_a[range],
+                };
+                step_line(p, &sys.seabed, &held, &mut line, &span)
+            } else {
+                step_line(p, &sys.seabed, water, &mut line, &span)
+            };
+            r.map_err(|e| (idx, e))
         };
         let lines = self.state.lines_mut(sys);
         let result = if self.parallel {

@@ -648,16 +648,68 @@ pub fn describe(c: &Case) -> String {
         c.duration,
         c.dt * c.output_every as f64
     );
+    let motion = match &c.motion {
+        _ if c.coupled.is_some() => "computed (coupled platform)".to_string(),
+        Motion::Fixed => "fixed".to_string(),
+        Motion::Sinusoid(_) => "sinusoid".into(),
+        Motion::Table { time, .. } => format!("table of {} rows", time.len()),
+    };
+    let _ = writeln!(s, "  motion: {motion}");
+    if let Some(cp) = &c.coupled {
+        describe_coupled(&mut s, c, cp);
+    }
+    s
+}
+
+fn describe_coupled(s: &mut String, c: &Case, cp: &Coupled) {
+    use std::fmt::Write;
+    let m = &cp.model;
+    let mp = &m.mass;
     let _ = writeln!(
         s,
-        "  motion: {}",
-        match &c.motion {
-            Motion::Fixed => "fixed".to_string(),
-            Motion::Sinusoid(_) => "sinusoid".into(),
-            Motion::Table { time, .. } => format!("table of {} rows", time.len()),
-        }
+        "  floating system, assembled from {} bodies by parallel axes:",
+        c.spec.bodies.len()
     );
-    s
+    let _ = writeln!(
+        s,
+        "    mass {:.0} kg, centre of mass ({:.4}, {:.4}, {:.4}) m",
+        mp.mass, mp.cm.x, mp.cm.y, mp.cm.z
+    );
+    let (ixx, iyy, izz, ixz) = (
+        mp.inertia[(0, 0)],
+        mp.inertia[(1, 1)],
+        mp.inertia[(2, 2)],
+        mp.inertia[(0, 2)],
+    );
+    let _ = writeln!(
+        s,
+        "    inertia about the reference point: Ixx {ixx:.4e}, Iyy {iyy:.4e}, Izz {izz:.4e}, Ixz {ixz:.4e} kg m2"
+    );
+    let submerged = m.strips.iter().filter(|st| st.z < 0.0).count();
+    let _ = writeln!(
+        s,
+        "    {} Morison strips ({submerged} submerged); added mass: surge {:.4e} kg, pitch {:.4e} kg m2",
+        m.strips.len(),
+        m.added_mass[(0, 0)],
+        m.added_mass[(4, 4)]
+    );
+    let buoyancy = m.rho_water * m.gravity * m.displaced_volume;
+    let _ = writeln!(s, "    buoyancy {buoyancy:.4e} N, weight {:.4e} N", mp.mass * m.gravity);
+    if let Some(r) = &m.rotor {
+        let rpm = r.speed * 30.0 / std::f64::consts::PI;
+        let aero = if m.wind.is_some() { "on" } else { "off (no [wind])" };
+        let _ = writeln!(
+            s,
+            "    rotor at {rpm:.3} rpm, spin inertia {:.4e} kg m2, aerodynamic load {aero}",
+            r.spin_inertia
+        );
+    }
+    let _ = writeln!(
+        s,
+        "    waves: {} component(s); initial offsets {:?} (m, deg)",
+        cp.waves.components.len(),
+        cp.initial
+    );
 }
 
 fn resolve_coupled(spec: &CaseFile, env: &Environment, file: &Path) -> Result<Option<Coupled>, Error> {

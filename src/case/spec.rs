@@ -204,6 +204,19 @@ pub struct SimulationSpec {
     /// overrides it.
     #[serde(default)]
     pub precision: Precision,
+    /// When time-varying water kinematics reach the line nodes: "coupling" (default: once per
+    /// coupling step, node positions held) or "substep" (every mooring step).
+    #[serde(default)]
+    pub kinematics: KinematicsRefresh,
+}
+
+/// See [`SimulationSpec::kinematics`].
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum KinematicsRefresh {
+    #[default]
+    Coupling,
+    Substep,
 }
 
 /// Which line backend runs a case.

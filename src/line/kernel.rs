@@ -119,7 +119,7 @@ pub fn step_line<W: WaterKinematics>(
             let xj = x[j];
             let v_hi = (x[j + 1] - xp[j + 1]) * inv_h;
             let hi = element(p, xj, x[j + 1], v_j, v_hi, &mut sigma[j], &mut length[j]);
-            let (u, a_w) = water.at(xj, t);
+            let (u, a_w) = water.at_node(j, xj, t);
             let v_rel = u - v_j;
             let mut f = hi.e * hi.s - lo.e * lo.s;
             let mut added = Sym3::default();
@@ -178,7 +178,7 @@ pub fn end_forces<W: WaterKinematics>(
     let (mut s_top, mut l_top) = (line.sigma[n - 1], line.length[n - 1]);
     let top = element(p, x[n - 1], x[n], v(n - 1), v(n), &mut s_top, &mut l_top);
     let top_tension = s_top.max(0.0) * p.area * if l_top > p.l0 { 1.0 } else { 0.0 };
-    let (u, a_w) = water.at(x[n], t);
+    let (u, a_w) = water.at_node(n, x[n], t);
     let mut f = -(top.e * top.s);
     let mut added = Sym3::default();
     hydro_weight_share::<W>(p, &top, u - v(n), a_w, &mut f, &mut added);
