@@ -33,6 +33,8 @@ struct Globals {
     seabed: vec4<real>,
     // seabed z [m], unused x3
     seabed_z: vec4<real>,
+    // wave field: direction cos, sin, water depth [m], ramp factor at the kinematics' time
+    waves: vec4<real>,
 }
 
 struct Counts {
@@ -44,6 +46,11 @@ struct Counts {
     realizations: u32,
     nodes_total: u32,
     elems_total: u32,
+    // wave components bound; 1 when per-node kinematics are held in `kin`
+    wave_count: u32,
+    kin_held: u32,
+    _pad0: u32,
+    _pad1: u32,
 }
 
 // Symmetric 3x3 matrix: diagonal (xx, yy, zz) and off-diagonal (xy, xz, yz).

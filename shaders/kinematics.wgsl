@@ -1,11 +1,115 @@
-// Water kinematics at a node (method.md sections 1 and 5). CPU twin: src/kinematics.rs.
-// Uniform current now; waves plug in here with the same signature.
+// Water kinematics at the line nodes (method.md sections 1 and 5). CPU twin: src/kinematics.rs
+// and src/waves.rs. Airy components are summed once per coupling step for every node, with the
+// node positions held (kinematics_pass), and the stepping kernels read the result per node.
+// SPIR-V has no 64-bit sin, cos or exp, so they are written out here for both precisions.
 
 struct WaterKin {
     velocity: vec3<real>,
     acceleration: vec3<real>,
 }
 
+// Still water plus the uniform current: what the kernels use when no waves are bound.
 fn water_at(g: Globals, pos: vec3<real>) -> WaterKin {
     return WaterKin(g.current.xyz, vec3<real>(0.0, 0.0, 0.0));
+}
+
+// pi / 2 in three parts (fdlibm's pio2_1, pio2_2, pio2_3): n * HALF_PI_1 is exact.
+const HALF_PI_1: real = 1.57079632673412561417;
+const HALF_PI_2: real = 6.07710050630396597660e-11;
+const HALF_PI_3: real = 2.02226624871116645580e-21;
+
+// (sin x, cos x) by Cody-Waite reduction to |r| <= pi/4 and Taylor series to r^17 / r^18.
+fn sin_cos_r(x: real) -> vec2<real> {
+    let n = round(x / 1.5707963267948966);
+    let r = ((x - n * HALF_PI_1) - n * HALF_PI_2) - n * HALF_PI_3;
+    let r2 = r * r;
+    var s = r;
+    var c = real(1.0);
+    var ts = r;
+    var tc = real(1.0);
+    for (var k = 1; k <= 9; k++) {
+        ts = -ts * r2 / real((2 * k) * (2 * k + 1));
+        tc = -tc * r2 / real((2 * k - 1) * (2 * k));
+        s = s + ts;
+        c = c + tc;
+    }
+    let q = i32(n - 4.0 * floor(n / 4.0));
+    if (q == 0) {
+        return vec2<real>(s, c);
+    } else if (q == 1) {
+        return vec2<real>(c, -s);
+    } else if (q == 2) {
+        return vec2<real>(-s, -c);
+    }
+    return vec2<real>(-c, s);
+}
+
+// e^x by e^x = 2^n e^r, |r| <= ln 2 / 2, Taylor to r^16, 2^n by squaring; 0 below -700.
+fn exp_r(x: real) -> real {
+    if (x < -700.0) {
+        return real(0.0);
+    }
+    let n = round(x / 0.6931471805599453);
+    // ln 2 in two parts (fdlibm's ln2_hi, ln2_lo).
+    let r = (x - n * 6.93147180369123816490e-01) - n * 1.90821492927058770002e-10;
+    var t = real(1.0);
+    var e = real(1.0);
+    for (var k = 1; k <= 16; k++) {
+        t = t * r / real(k);
+        e = e + t;
+    }
+    var m = i32(abs(n));
+    var b = real(2.0);
+    var p = real(1.0);
+    for (var i = 0; i < 11; i++) {
+        if ((m & 1) == 1) {
+            p = p * b;
+        }
+        b = b * b;
+        m = m >> 1u;
+    }
+    return select(e * p, e / p, n < 0.0);
+}
+
+// cosh(k (z + h)) / sinh(k h) and sinh(k (z + h)) / sinh(k h), as depth_factors in src/waves.rs.
+fn depth_factors(k: real, z: real, h: real) -> vec2<real> {
+    let kh = k * h;
+    if (kh > 20.0) {
+        let e = exp_r(k * z);
+        let tail = exp_r(-2.0 * k * (z + h));
+        return vec2<real>(e * (1.0 + tail), e * (1.0 - tail));
+    }
+    let a = exp_r(k * (z + h));
+    let b = exp_r(kh);
+    let s = 0.5 * (b - 1.0 / b);
+    return vec2<real>(0.5 * (a + 1.0 / a) / s, 0.5 * (a - 1.0 / a) / s);
+}
+
+// One component: amplitude [m], omega [rad/s], k [rad/m], phase at the step's start [rad]
+// (phi - omega t0, reduced modulo 2 pi on the host).
+// Wave field: direction (cos, sin), depth, ramp factor at t0.
+fn airy_at(pos: vec3<real>, count: u32, field: vec4<real>) -> WaterKin {
+    // Components are bound by the module that includes this file (step.wgsl, terms.wgsl).
+    var u = vec3<real>(0.0, 0.0, 0.0);
+    var a = vec3<real>(0.0, 0.0, 0.0);
+    if (pos.z > 0.0 || count == 0u) {
+        return WaterKin(u, a);
+    }
+    let s = pos.x * field.x + pos.y * field.y;
+    var uh = real(0.0);
+    var w = real(0.0);
+    var ah = real(0.0);
+    var aw = real(0.0);
+    for (var j = 0u; j < count; j++) {
+        let c = wave_components[j];
+        let f = depth_factors(c.z, pos.z, field.z);
+        let sc = sin_cos_r(c.z * s + c.w);
+        let aw1 = c.x * c.y;
+        uh = uh + aw1 * f.x * sc.y;
+        w = w + aw1 * f.y * sc.x;
+        ah = ah + aw1 * c.y * f.x * sc.x;
+        aw = aw - aw1 * c.y * f.y * sc.y;
+    }
+    let r = field.w;
+    return WaterKin(vec3<real>(uh * field.x, uh * field.y, w) * r, vec3<real>(ah * field.x, ah * field.y, aw) * r);
 }

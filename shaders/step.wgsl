@@ -27,6 +27,11 @@
 // 0: set when a value became non-finite, 1: lowest such node (global index), 2: lowest substep
 @group(0) @binding(10) var<storage, read_write> flags: array<atomic<u32>, 4>;
 
+// Wave components (amplitude, omega, k, phase at the kinematics' time), at least one record.
+@group(0) @binding(11) var<storage, read> wave_components: array<vec4<real>>;
+// two per node: water velocity and acceleration held over the coupling step (when kin_held)
+@group(0) @binding(12) var<storage, read_write> kin: array<vec4<real>>;
+
 struct Substep {
     m: u32,
     _pad0: u32,
@@ -42,13 +47,21 @@ fn raise_flag(node: u32, m: u32) {
     atomicMin(&flags[2], m);
 }
 
+// Water at global node `gn`: the held per-node kinematics when waves are bound, else the current.
+fn node_water(g: Globals, gn: u32, pos: vec3<real>) -> WaterKin {
+    if (counts.kin_held == 1u) {
+        return WaterKin(kin[2u * gn].xyz, kin[2u * gn + 1u].xyz);
+    }
+    return water_at(g, pos);
+}
+
 // Increment x^{n+1} - x^n of an interior node from its state and its two elements' forces.
-fn node_increment(p: LineReal, g: Globals, node_ref: vec4<real>, disp: vec3<real>, incr: vec3<real>, lo: vec4<real>, hi: vec4<real>) -> vec3<real> {
+fn node_increment(p: LineReal, g: Globals, gn: u32, node_ref: vec4<real>, disp: vec3<real>, incr: vec3<real>, lo: vec4<real>, hi: vec4<real>) -> vec3<real> {
     let h = g.step.x;
     let v = incr * g.step.y;
     let gap = node_ref.z + disp.z;
     let pos = vec3<real>(node_ref.x + disp.x, node_ref.y + disp.y, gap + g.seabed_z.x);
-    let w = water_at(g, pos);
+    let w = node_water(g, gn, pos);
     let v_rel = w.velocity - v;
     let c = morison_share(p);
     var f = hi.xyz * hi.w - lo.xyz * lo.w;
@@ -132,7 +145,7 @@ fn step_wg(@builtin(workgroup_id) wid: vec3<u32>, @builtin(num_workgroups) nwg: 
         workgroupBarrier();
         for (var j = lid + 1u; j < n; j += WG_SIZE) {
             let node_ref = refs[info.node_offset + j];
-            let dnew = node_increment(p, g, node_ref, wd[j].xyz, wi[j].xyz, we[j - 1u], we[j]);
+            let dnew = node_increment(p, g, nb + j, node_ref, wd[j].xyz, wi[j].xyz, we[j - 1u], we[j]);
             let disp = wd[j].xyz + dnew;
             if (!finite3(disp)) {
                 raise_flag(nb + j, m);
@@ -206,7 +219,7 @@ fn nodes_pass(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgr
         return;
     }
     let ge = r * counts.elems_per_realization + info.elem_offset + j;
-    let dnew = node_increment(lines[l], globals, node_ref, disp, nodes[2u * gn + 1u].xyz, elems[2u * (ge - 1u) + 1u], elems[2u * ge + 1u]);
+    let dnew = node_increment(lines[l], globals, gn, node_ref, disp, nodes[2u * gn + 1u].xyz, elems[2u * (ge - 1u) + 1u], elems[2u * ge + 1u]);
     let x = disp + dnew;
     if (!finite3(x)) {
         raise_flag(gn, m);
@@ -242,7 +255,7 @@ fn end_forces(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgr
     let node_ref = refs[info.node_offset + n];
     let gap = node_ref.z + dn.z;
     let pos = vec3<real>(node_ref.x + dn.x, node_ref.y + dn.y, gap + g.seabed_z.x);
-    let w = water_at(g, pos);
+    let w = node_water(g, nb + n, pos);
     let c = morison_share(p);
     var f = -(top.xyz * top.w);
     f = f + drag_share(w.velocity - vn, top.xyz, c) + fluid_inertia_share(w.acceleration, top.xyz, c);
@@ -254,4 +267,21 @@ fn end_forces(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgr
     let bot = element_force(p, d_bot, nodes[2u * nb + 1u].xyz * inv_h, nodes[2u * (nb + 1u) + 1u].xyz * inv_h, &st_bot);
     out[2u * inst] = vec4<real>(f, abs(bot.w));
     out[2u * inst + 1u] = vec4<real>(bot.xyz * bot.w, top_tension);
+}
+
+// Water kinematics at every node of the chunk at the current positions (after the substeps: the
+// end of the coupling step, which the next step's substeps then hold).
+@compute @workgroup_size(WG_SIZE)
+fn kinematics_pass(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let gn = gid.x + gid.y * nwg.x * WG_SIZE;
+    if (gn >= counts.nodes_total) {
+        return;
+    }
+    let ln = gn % counts.nodes_per_realization;
+    let node_ref = refs[ln];
+    let d = nodes[2u * gn].xyz;
+    let pos = vec3<real>(node_ref.x + d.x, node_ref.y + d.y, node_ref.z + d.z + globals.seabed_z.x);
+    let w = airy_at(pos, counts.wave_count, globals.waves);
+    kin[2u * gn] = vec4<real>(w.velocity + globals.current.xyz, 0.0);
+    kin[2u * gn + 1u] = vec4<real>(w.acceleration, 0.0);
 }

@@ -14,6 +14,23 @@ struct TestCounts {
     _pad2: u32,
 }
 @group(0) @binding(12) var<uniform> test_counts: TestCounts;
+@group(0) @binding(13) var<storage, read> wave_components: array<vec4<real>>;
+
+// in: position, (count, _, _, _), field (cos, sin, depth, ramp) -> out: velocity, acceleration,
+// (sin, cos, exp) of in[3].xyz's x, y
+@compute @workgroup_size(WG_SIZE)
+fn test_kinematics(@builtin(global_invocation_id) gid: vec3<u32>) {
+    let c = gid.x;
+    if (c >= test_counts.cases) {
+        return;
+    }
+    let b = c * IN_STRIDE;
+    let w = airy_at(test_in[b].xyz, u32(test_in[b + 1u].x), test_in[b + 2u]);
+    test_out[c * OUT_STRIDE] = vec4<real>(w.velocity, 0.0);
+    test_out[c * OUT_STRIDE + 1u] = vec4<real>(w.acceleration, 0.0);
+    let sc = sin_cos_r(test_in[b + 3u].x);
+    test_out[c * OUT_STRIDE + 2u] = vec4<real>(sc, exp_r(test_in[b + 3u].y), 0.0);
+}
 
 const IN_STRIDE: u32 = 5u;
 const OUT_STRIDE: u32 = 4u;

@@ -5,7 +5,7 @@
 
 use crate::backend::cpu::CpuBackend;
 use crate::backend::LineBackend;
-use crate::case::spec::{BackendChoice, KinematicsRefresh};
+use crate::case::spec::KinematicsRefresh;
 use crate::case::{Case, Coupled};
 use crate::line::kernel::EndForces;
 use crate::line::state::BatchState;
@@ -79,14 +79,22 @@ pub fn run(case: &Case, cp: &Coupled, opts: &RunOptions) -> Result<RunReport, Er
     let n_lines = case.system.lines.len();
     let choice = opts.backend.unwrap_or(case.spec.simulation.backend);
     let precision = opts.precision.unwrap_or(case.spec.simulation.precision);
-    let still = cp.waves.components.is_empty();
-    // Waves reach the lines through the CPU kinematics; the GPU kernels have the current only.
-    let (mut backend, adapter): (Box<dyn LineBackend>, _) = if !still && choice == BackendChoice::Gpu {
-        return Err(Error::Gpu {
-            problem: "wave kinematics on the mooring lines run on the CPU backend only for now".into(),
-            fix: "use --backend cpu (or auto) for cases with waves".into(),
-        });
-    } else if !still {
+    let sel = select_backend(case, &st, 1, choice, precision, None)?;
+    if let Some(n) = &sel.note {
+        eprintln!("{n}");
+    }
+    let adapter = sel.adapter;
+    let waves_on = !cp.waves.components.is_empty();
+    if adapter.is_some() && waves_on && case.spec.simulation.kinematics == KinematicsRefresh::Substep {
+        return Err(Error::input(
+            &case.path,
+            "simulation.kinematics",
+            "= \"substep\" is not available on the GPU backend, which holds the wave kinematics over each coupling step",
+            "use kinematics = \"coupling\" (the default), or --backend cpu",
+        ));
+    }
+    let mut backend: Box<dyn LineBackend> = if adapter.is_none() && waves_on {
+        // The CPU path with the waves' kinematics at the line nodes.
         let state = BatchState::at_rest(&case.system, &st.positions, 1);
         let mut b = CpuBackend::new(
             case.system.clone(),
@@ -96,13 +104,9 @@ pub fn run(case: &Case, cp: &Coupled, opts: &RunOptions) -> Result<RunReport, Er
             case.mooring.substeps,
         );
         b.hold_kinematics = case.spec.simulation.kinematics == KinematicsRefresh::Coupling;
-        (Box::new(b), None)
+        Box::new(b)
     } else {
-        let sel = select_backend(case, &st, 1, choice, precision, None)?;
-        if let Some(n) = &sel.note {
-            eprintln!("{n}");
-        }
-        (sel.backend, sel.adapter)
+        sel.backend
     };
     let mut writer = SeriesWriter::create(&ts_path, channel_names(n_lines), opts.stats_from)?;
     let mut row = vec![0.0; writer.names.len()];

@@ -13,6 +13,7 @@ use crate::motion::Pose;
 use crate::output::{channel_names, write_atomic, SeriesWriter};
 use crate::statics::{self, Statics};
 use crate::vec3::V3;
+use crate::waves::Waves;
 use crate::Error;
 use serde_json::json;
 use std::io::IsTerminal;
@@ -166,11 +167,14 @@ pub fn gpu_backend(
     opts: GpuOptions,
 ) -> Result<GpuBackend, Error> {
     let state = BatchState::at_rest(&case.system, &st.positions, realizations);
+    // The case's sea for a coupled case, else still water with the current.
+    let still = Waves::still(case.system.env.depth, case.water.velocity);
+    let water = case.coupled.as_ref().map(|c| &c.waves).unwrap_or(&still);
     GpuBackend::new(
         ctx,
         case.system.clone(),
         &state,
-        case.water,
+        water,
         case.mooring.h,
         case.mooring.substeps,
         opts,

@@ -150,7 +150,8 @@ impl Waves {
         }
     }
 
-    fn ramp_factor(&self, t: f64) -> f64 {
+    /// The ramp factor at time `t` (1 after the ramp).
+    pub fn ramp_factor(&self, t: f64) -> f64 {
         if self.ramp > 0.0 && t < self.ramp {
             0.5 * (1.0 - (std::f64::consts::PI * t / self.ramp).cos())
         } else {

@@ -264,3 +264,66 @@ fn update_matches_cpu() {
         check("update: increment", prec, &cpu, &gpu);
     }
 }
+
+#[test]
+fn wave_kinematics_match_cpu() {
+    // The WGSL Airy sum (own sin, cos and exp: SPIR-V has none in 64 bits) against
+    // vfmoor::waves::Waves at nodes from the surface to the seabed, 200 JONSWAP components.
+    let Some(ctx) = gpu() else { return };
+    let p = oc3_line();
+    let waves = vfmoor::waves::Waves::jonswap(6.0, 10.0, 3.3, 200, 5, 30.0, 320.0, 9.80665, 0.0, V3::ZERO);
+    let t = 1234.5;
+    let tau = 2.0 * std::f64::consts::PI;
+    let comps: Vec<[f64; 4]> = waves
+        .components
+        .iter()
+        .map(|c| [c.amplitude, c.omega, c.k, (c.phase - c.omega * t).rem_euclid(tau)])
+        .collect();
+    let mut rng = Rng(6);
+    let field = [waves.direction.0, waves.direction.1, 320.0, 1.0];
+    let cases: Vec<_> = (0..200)
+        .map(|_| {
+            let pos = V3::new(
+                rng.range(-900.0, 900.0),
+                rng.range(-900.0, 900.0),
+                rng.range(-320.0, 0.0),
+            );
+            [
+                v4(pos),
+                [200.0, 0.0, 0.0, 0.0],
+                field,
+                [rng.range(-3000.0, 3000.0), rng.range(-200.0, 5.0), 0.0, 0.0],
+                [0.0; 4],
+            ]
+        })
+        .collect();
+    for prec in precisions(&ctx) {
+        let out = vfmoor::gpu::terms::run_term_with_waves(&ctx, prec, "test_kinematics", &p, &seabed(), &cases, &comps)
+            .unwrap();
+        let (mut cu, mut gu, mut ca, mut ga) = (vec![], vec![], vec![], vec![]);
+        for (c, o) in cases.iter().zip(&out) {
+            let (u, a) = waves.orbital(v3(c[0]), t);
+            cu.push(u);
+            gu.push(v3(o[0]));
+            ca.push(a);
+            ga.push(v3(o[1]));
+            let x = c[3][0];
+            let tol_trig = if prec == Precision::F64 { 1e-12 } else { 1e-3 };
+            assert!(
+                (o[2][0] - x.sin()).abs() < tol_trig && (o[2][1] - x.cos()).abs() < tol_trig,
+                "sin/cos({x})"
+            );
+            let e = c[3][1].exp();
+            // f32 flushes below 1e-38; otherwise relative.
+            let floor = if prec == Precision::F64 { 0.0 } else { 1e-37 };
+            assert!(
+                (o[2][2] - e).abs() <= tol(prec) * e * 10.0 + floor,
+                "exp({}) = {e} vs {}",
+                c[3][1],
+                o[2][2]
+            );
+        }
+        check("kinematics: velocity", prec, &cu, &gu);
+        check("kinematics: acceleration", prec, &ca, &ga);
+    }
+}

@@ -9,12 +9,12 @@ use super::layout::{self, Counts, LineInfo, Substep};
 use super::shaders::{self, WG_SIZE};
 use super::{GpuContext, Precision};
 use crate::backend::LineBackend;
-use crate::kinematics::UniformCurrent;
 use crate::line::kernel::EndForces;
 use crate::line::state::BatchState;
 use crate::line::MooringSystem;
 use crate::physics::internal_force::StrainMeasure;
 use crate::vec3::V3;
+use crate::waves::Waves;
 use crate::Error;
 use std::sync::Arc;
 use std::time::Instant;
@@ -88,7 +88,7 @@ pub struct GpuBackend {
     kernel: Kernel,
     h: f64,
     substeps: usize,
-    water: UniformCurrent,
+    water: Waves,
     realizations: usize,
     /// Reference node positions of one realization [m], global (f64).
     refs: Vec<V3>,
@@ -96,7 +96,10 @@ pub struct GpuBackend {
     elements: wgpu::ComputePipeline,
     nodes_pass: wgpu::ComputePipeline,
     end: wgpu::ComputePipeline,
+    kinematics: wgpu::ComputePipeline,
     globals: wgpu::Buffer,
+    components: wgpu::Buffer,
+    components_host: Vec<u8>,
     substep_stride: u32,
     chunks: Vec<Chunk>,
     readback: wgpu::Buffer,
@@ -116,16 +119,34 @@ const FLAGS_INIT: [u32; 4] = [0, u32::MAX, u32::MAX, 0];
 /// faster at 64 realizations and 2.8x at 1024.
 pub const WORKGROUP_KERNEL_BELOW_LINES: usize = 12;
 
-/// Rows of `Globals` (common.wgsl): step, current, seabed, seabed height.
-fn globals_rows(sys: &MooringSystem, water: &UniformCurrent, h: f64, t0: f64) -> [[f64; 4]; 4] {
+/// Rows of `Globals` (common.wgsl): step, current, seabed, seabed height, wave field (ramp at the
+/// kinematics' time `t_kin`).
+fn globals_rows(sys: &MooringSystem, water: &Waves, h: f64, t0: f64, t_kin: f64) -> [[f64; 4]; 5] {
     let sb = &sys.seabed;
-    let c = water.velocity;
+    let c = water.current;
+    let (dx, dy) = water.direction;
     [
         [h, 1.0 / h, t0, 0.0],
         [c.x, c.y, c.z, 0.0],
         [sb.stiffness, sb.damping, sb.friction, sb.friction_velocity],
         [sb.z, 0.0, 0.0, 0.0],
+        [dx, dy, water.depth, water.ramp_factor(t_kin)],
     ]
+}
+
+/// Wave components with their phases at `t` reduced modulo 2 pi in f64 (f32 never sees a large
+/// time), at least one record.
+fn component_rows(water: &Waves, t: f64) -> Vec<[f64; 4]> {
+    let tau = 2.0 * std::f64::consts::PI;
+    let mut rows: Vec<[f64; 4]> = water
+        .components
+        .iter()
+        .map(|c| [c.amplitude, c.omega, c.k, (c.phase - c.omega * t).rem_euclid(tau)])
+        .collect();
+    if rows.is_empty() {
+        rows.push([0.0; 4]);
+    }
+    rows
 }
 
 fn entry(binding: u32, b: &wgpu::Buffer) -> wgpu::BindGroupEntry<'_> {
@@ -172,7 +193,7 @@ impl GpuBackend {
         ctx: Arc<GpuContext>,
         sys: MooringSystem,
         state: &BatchState,
-        water: UniformCurrent,
+        water: &Waves,
         h: f64,
         substeps: usize,
         opts: GpuOptions,
@@ -237,6 +258,8 @@ impl GpuBackend {
                 storage(8, false),
                 uniform(9, true),
                 storage(10, false),
+                storage(11, true),
+                storage(12, false),
             ],
         });
         let pl = dev.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
@@ -255,11 +278,12 @@ impl GpuBackend {
                 cache: None,
             })
         };
-        let (step_wg, elements, nodes_pass, end) = (
+        let (step_wg, elements, nodes_pass, end, kinematics) = (
             pipeline("step_wg"),
             pipeline("elements_pass"),
             pipeline("nodes_pass"),
             pipeline("end_forces"),
+            pipeline("kinematics_pass"),
         );
         if let Some(e) = pollster::block_on(scope.pop()) {
             return Err(gpu_err(
@@ -282,8 +306,16 @@ impl GpuBackend {
         let sb = &sys.seabed;
         let globals = buf(
             "globals",
-            &layout::globals_bytes(prec, globals_rows(&sys, &water, h, 0.0)),
+            &layout::globals_bytes(prec, globals_rows(&sys, water, h, 0.0, 0.0)),
             u,
+        );
+        let waves_on = !water.components.is_empty();
+        let mut comp_bytes = Vec::new();
+        layout::push_vec4s(prec, component_rows(water, 0.0), &mut comp_bytes);
+        let components = buf(
+            "wave components",
+            &comp_bytes,
+            wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
         );
         let lines_buf = buf("lines", &layout::lines_bytes(prec, &sys.lines, shaders::MAX_LINES), u);
         let mut infos = vec![LineInfo::default(); shaders::MAX_LINES];
@@ -362,6 +394,9 @@ impl GpuBackend {
                 realizations: nr as u32,
                 nodes_total: (nr * npr) as u32,
                 elems_total: (nr * epr) as u32,
+                wave_count: if waves_on { water.components.len() as u32 } else { 0 },
+                kin_held: waves_on as u32,
+                _pad: [0; 2],
             };
             let counts_buf = buf("counts", bytemuck::bytes_of(&counts), u);
             let mut node_bytes = Vec::with_capacity((nr * npr * 2) * v4 as usize);
@@ -399,6 +434,13 @@ impl GpuBackend {
                 mapped_at_creation: false,
             });
             let flags = buf("flags", bytemuck::cast_slice(&FLAGS_INIT), s);
+            let kin_size = if waves_on { (nr * npr) as u64 * 2 * v4 } else { 2 * v4 };
+            let kin = dev.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("kin"),
+                size: kin_size,
+                usage: s,
+                mapped_at_creation: false,
+            });
             let bind_group = dev.create_bind_group(&wgpu::BindGroupDescriptor {
                 label: Some("vfmoor chunk"),
                 layout: &bgl,
@@ -421,6 +463,8 @@ impl GpuBackend {
                         }),
                     },
                     entry(10, &flags),
+                    entry(11, &components),
+                    entry(12, &kin),
                 ],
             });
             let readback_offset = readback_size;
@@ -458,14 +502,17 @@ impl GpuBackend {
             kernel,
             h,
             substeps,
-            water,
+            water: water.clone(),
             realizations,
             refs,
             step_wg,
             elements,
             nodes_pass,
             end,
+            kinematics,
             globals,
+            components,
+            components_host: Vec::with_capacity(comp_bytes.len()),
             substep_stride: align,
             chunks,
             readback,
@@ -494,9 +541,9 @@ impl GpuBackend {
 
     /// Fills `globals_host` with the `Globals` of time `t0` (the bytes of `layout::globals_bytes`:
     /// four vec4 records) without allocating.
-    fn fill_globals(&mut self, t0: f64) {
+    fn fill_globals(&mut self, t0: f64, t_kin: f64) {
         self.globals_host.clear();
-        let rows = globals_rows(&self.sys, &self.water, self.h, t0);
+        let rows = globals_rows(&self.sys, &self.water, self.h, t0, t_kin);
         layout::push_vec4s(self.prec, rows, &mut self.globals_host);
     }
 
@@ -507,8 +554,20 @@ impl GpuBackend {
         let t_start = Instant::now();
         let ctx = self.ctx.clone();
         let (dev, queue) = (&ctx.device, &ctx.queue);
-        self.fill_globals(t0);
+        // Kinematics are evaluated at the end of this step (the next step's substeps hold them).
+        let t_kin = if stepping {
+            t0 + self.substeps as f64 * self.h
+        } else {
+            t0
+        };
+        self.fill_globals(t0, t_kin);
         queue.write_buffer(&self.globals, 0, &self.globals_host);
+        let waves_on = !self.water.components.is_empty();
+        if waves_on {
+            self.components_host.clear();
+            layout::push_vec4s(self.prec, component_rows(&self.water, t_kin), &mut self.components_host);
+            queue.write_buffer(&self.components, 0, &self.components_host);
+        }
         let mut host = 0.0;
         for ch in &self.chunks {
             let th = Instant::now();
@@ -556,8 +615,13 @@ impl GpuBackend {
                         }
                     }
                 }
-                pass.set_pipeline(&self.end);
                 pass.set_bind_group(0, &ch.bind_group, &[0]);
+                if waves_on {
+                    pass.set_pipeline(&self.kinematics);
+                    let (x, y) = dims(ch.nodes_total.div_ceil(WG_SIZE));
+                    pass.dispatch_workgroups(x, y, 1);
+                }
+                pass.set_pipeline(&self.end);
                 let (x, y) = dims(ch.line_instances.div_ceil(WG_SIZE));
                 pass.dispatch_workgroups(x, y, 1);
             }

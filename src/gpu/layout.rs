@@ -28,6 +28,9 @@ pub struct Counts {
     pub realizations: u32,
     pub nodes_total: u32,
     pub elems_total: u32,
+    pub wave_count: u32,
+    pub kin_held: u32,
+    pub _pad: [u32; 2],
 }
 
 /// `Substep` in step.wgsl (bound at a dynamic offset).
@@ -47,7 +50,7 @@ pub struct TestCounts {
 }
 
 const _: () = assert!(std::mem::size_of::<LineInfo>() == 16);
-const _: () = assert!(std::mem::size_of::<Counts>() == 32);
+const _: () = assert!(std::mem::size_of::<Counts>() == 48);
 const _: () = assert!(std::mem::size_of::<Substep>() == 16);
 const _: () = assert!(std::mem::size_of::<TestCounts>() == 16);
 
@@ -75,10 +78,11 @@ macro_rules! real_layouts {
                 pub current: [$r; 4],
                 pub seabed: [$r; 4],
                 pub seabed_z: [$r; 4],
+                pub waves: [$r; 4],
             }
 
             const _: () = assert!(std::mem::size_of::<LineReal>() == 16 * std::mem::size_of::<$r>());
-            const _: () = assert!(std::mem::size_of::<Globals>() == 16 * std::mem::size_of::<$r>());
+            const _: () = assert!(std::mem::size_of::<Globals>() == 20 * std::mem::size_of::<$r>());
 
             pub fn v4(a: [f64; 4]) -> [$r; 4] {
                 [a[0] as $r, a[1] as $r, a[2] as $r, a[3] as $r]
@@ -96,12 +100,13 @@ macro_rules! real_layouts {
             }
 
             impl Globals {
-                pub fn from_f64(a: [[f64; 4]; 4]) -> Globals {
+                pub fn from_f64(a: [[f64; 4]; 5]) -> Globals {
                     Globals {
                         step: v4(a[0]),
                         current: v4(a[1]),
                         seabed: v4(a[2]),
                         seabed_z: v4(a[3]),
+                        waves: v4(a[4]),
                     }
                 }
             }
@@ -144,7 +149,7 @@ pub fn lines_bytes(prec: Precision, lines: &[LineParams], max_lines: usize) -> V
 }
 
 /// Bytes of a `Globals`.
-pub fn globals_bytes(prec: Precision, rows: [[f64; 4]; 4]) -> Vec<u8> {
+pub fn globals_bytes(prec: Precision, rows: [[f64; 4]; 5]) -> Vec<u8> {
     match prec {
         Precision::F32 => bytemuck::bytes_of(&f32_layout::Globals::from_f64(rows)).to_vec(),
         Precision::F64 => bytemuck::bytes_of(&f64_layout::Globals::from_f64(rows)).to_vec(),

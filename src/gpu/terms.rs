@@ -23,6 +23,20 @@ pub fn run_term(
     seabed: &SeabedParams,
     cases: &[[[f64; 4]; IN_STRIDE]],
 ) -> Result<Vec<[[f64; 4]; OUT_STRIDE]>, Error> {
+    run_term_with_waves(ctx, prec, entry, line, seabed, cases, &[[0.0; 4]])
+}
+
+/// As [`run_term`], with wave components (amplitude, omega, k, phase) bound for
+/// `test_kinematics`.
+pub fn run_term_with_waves(
+    ctx: &GpuContext,
+    prec: Precision,
+    entry: &str,
+    line: &LineParams,
+    seabed: &SeabedParams,
+    cases: &[[[f64; 4]; IN_STRIDE]],
+    components: &[[f64; 4]],
+) -> Result<Vec<[[f64; 4]; OUT_STRIDE]>, Error> {
     ctx.require(prec)?;
     use wgpu::util::DeviceExt;
     let dev = &ctx.device;
@@ -54,6 +68,7 @@ pub fn run_term(
                 seabed.friction_velocity,
             ],
             [seabed.z, 0.0, 0.0, 0.0],
+            [0.0; 4],
         ],
     );
     let lines = layout::lines_bytes(prec, std::slice::from_ref(line), shaders::MAX_LINES);
@@ -80,6 +95,9 @@ pub fn run_term(
         u,
     );
     let i = mk("in", &input, wgpu::BufferUsages::STORAGE);
+    let mut comp = Vec::new();
+    layout::push_vec4s(prec, components.iter().copied(), &mut comp);
+    let w = mk("waves", &comp, wgpu::BufferUsages::STORAGE);
     let o = dev.create_buffer(&wgpu::BufferDescriptor {
         label: Some("out"),
         size: out_size,
@@ -94,10 +112,11 @@ pub fn run_term(
     });
     let bgl = pipeline.get_bind_group_layout(0);
     // The automatic layout holds only the bindings the entry point uses.
-    let all = [(0u32, &g), (2, &l), (10, &i), (11, &o), (12, &c)];
+    let all = [(0u32, &g), (2, &l), (10, &i), (11, &o), (12, &c), (13, &w)];
     let used: &[u32] = match entry {
         "test_seabed" => &[0, 10, 11, 12],
         "test_update" => &[10, 11, 12],
+        "test_kinematics" => &[10, 11, 12, 13],
         _ => &[2, 10, 11, 12],
     };
     let entries: Vec<wgpu::BindGroupEntry> = all
