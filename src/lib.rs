@@ -24,6 +24,7 @@ pub mod motion;
 pub mod output;
 pub mod physics;
 pub mod platform;
+pub mod plot;
 pub mod run;
 pub mod statics;
 pub mod vec3;

@@ -65,6 +65,25 @@ enum Cmd {
         #[arg(long)]
         quiet: bool,
     },
+    /// Plot channels of one or more runs' timeseries.csv into a PNG (one panel per channel, one
+    /// line per run).
+    Plot {
+        /// Run folders, each `DIR` or `DIR=label`.
+        #[arg(required = true)]
+        runs: Vec<String>,
+        /// Comma-separated channels, e.g. PtfmSurge,PtfmPitch,FairTen1.
+        #[arg(long, value_delimiter = ',', required = true)]
+        channels: Vec<String>,
+        /// Plot from this time on [s].
+        #[arg(long, default_value_t = 0.0)]
+        from: f64,
+        /// Title.
+        #[arg(long, default_value = "")]
+        title: String,
+        /// Output PNG.
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// Measure throughput: node-steps per second, real-time factor and realization-seconds per
     /// wall second for each backend, precision, batch size and thread count, side by side, with
     /// the GPU/CPU ratio and the GPU's time split into upload, stepping, readback and host work.
@@ -199,6 +218,20 @@ fn real_main() -> Result<()> {
                 rep.timeseries.display(),
                 rep.summary_path.display()
             );
+        }
+        Cmd::Plot {
+            runs,
+            channels,
+            from,
+            title,
+            out,
+        } => {
+            let runs = vfmoor::plot::run_args(&runs)
+                .into_iter()
+                .map(|(d, l)| vfmoor::plot::read_run(&d, &l))
+                .collect::<Result<Vec<_>, _>>()?;
+            vfmoor::plot::plot(&runs, &channels, from, &title, &out)?;
+            println!("wrote {}", out.display());
         }
         Cmd::Bench {
             case,

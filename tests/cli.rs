@@ -219,3 +219,43 @@ fn motion_table_reproduces_the_sinusoid() {
     println!("table vs sinusoid: largest FairTen1 difference {worst:.1} N");
     assert!(worst < 1e-3 * 911e3);
 }
+
+#[test]
+fn plot_writes_a_png_and_names_a_missing_channel() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = dir.path().join("r");
+    let (ok, _, err) = vfmoor(&[
+        "run",
+        "cases/oc3_mooring.toml",
+        "--out",
+        run.to_str().unwrap(),
+        "--backend",
+        "cpu",
+        "--set",
+        "simulation.duration=5",
+        "--quiet",
+    ]);
+    assert!(ok, "{err}");
+    let png = dir.path().join("f.png");
+    let (ok, _, err) = vfmoor(&[
+        "plot",
+        &format!("{}=case b", run.display()),
+        "--channels",
+        "FairTen1,PtfmSurge",
+        "--out",
+        png.to_str().unwrap(),
+    ]);
+    assert!(ok, "{err}");
+    let bytes = std::fs::read(&png).unwrap();
+    assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
+    assert!(bytes.len() > 10_000, "a drawn plot, not an empty image");
+    let (ok, _, err) = vfmoor(&[
+        "plot",
+        run.to_str().unwrap(),
+        "--channels",
+        "NoSuch",
+        "--out",
+        png.to_str().unwrap(),
+    ]);
+    assert!(!ok && err.contains("NoSuch") && err.contains("FairTen1"), "{err}");
+}

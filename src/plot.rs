@@ -1,0 +1,153 @@
+//! PNG plots of time series (`vfmoor plot`): one panel per channel, one line per run, drawn with
+//! plotters into a bitmap. Text uses the bundled DejaVu Sans (assets/, Bitstream Vera licence),
+//! so no system font is needed.
+
+use crate::Error;
+use plotters::prelude::*;
+use std::path::{Path, PathBuf};
+
+static FONT: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
+
+/// One run's time series: header and rows of its `timeseries.csv`.
+pub struct Run {
+    pub label: String,
+    pub header: Vec<String>,
+    pub rows: Vec<Vec<f64>>,
+}
+
+/// Reads `DIR/timeseries.csv`.
+pub fn read_run(dir: &Path, label: &str) -> Result<Run, Error> {
+    let path = dir.join("timeseries.csv");
+    let text = std::fs::read_to_string(&path).map_err(|e| Error::io(&path, e))?;
+    let mut lines = text.lines();
+    let header: Vec<String> = lines.next().unwrap_or("").split(',').map(str::to_string).collect();
+    let rows = lines
+        .filter(|l| !l.is_empty())
+        .map(|l| l.split(',').map(|x| x.parse::<f64>().unwrap_or(f64::NAN)).collect())
+        .collect();
+    Ok(Run {
+        label: label.to_string(),
+        header,
+        rows,
+    })
+}
+
+fn plot_err(path: &Path, e: impl std::fmt::Display) -> Error {
+    Error::io(path, std::io::Error::other(e.to_string()))
+}
+
+/// Draws `channels` of `runs` from time `from` into `out` (PNG), titled `title`.
+pub fn plot(runs: &[Run], channels: &[String], from: f64, title: &str, out: &Path) -> Result<(), Error> {
+    let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
+    for ch in channels {
+        for r in runs {
+            if !r.header.iter().any(|h| h == ch) {
+                return Err(Error::input(
+                    "--channels",
+                    ch,
+                    format!("is not a column of run \"{}\"", r.label),
+                    format!("use one of: {}", r.header[1..].join(", ")),
+                ));
+            }
+        }
+    }
+    let height = 60 + 260 * channels.len() as u32;
+    let root = BitMapBackend::new(out, (1100, height)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| plot_err(out, e))?;
+    let (top, body) = root.split_vertically(40);
+    top.titled(title, ("sans-serif", 22)).map_err(|e| plot_err(out, e))?;
+    let panels = body.split_evenly((channels.len(), 1));
+    let colours = [
+        RGBColor(31, 119, 180),
+        RGBColor(214, 39, 40),
+        RGBColor(44, 160, 44),
+        RGBColor(148, 103, 189),
+    ];
+    for (panel, ch) in panels.iter().zip(channels) {
+        let series: Vec<(String, Vec<(f64, f64)>)> = runs
+            .iter()
+            .map(|r| {
+                let i = r.header.iter().position(|h| h == ch).unwrap_or(0);
+                let scale = if ch.contains("Ten") || ch.contains("Thrust") || ch.starts_with("Fair") {
+                    1e-3
+                } else {
+                    1.0
+                };
+                (
+                    r.label.clone(),
+                    r.rows
+                        .iter()
+                        .filter(|row| row[0] >= from)
+                        .map(|row| (row[0], row[i] * scale))
+                        .collect(),
+                )
+            })
+            .collect();
+        let pts = series.iter().flat_map(|s| s.1.iter());
+        let (mut t0, mut t1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+        for &(t, y) in pts.filter(|p| p.1.is_finite()) {
+            (t0, t1, y0, y1) = (t0.min(t), t1.max(t), y0.min(y), y1.max(y));
+        }
+        if t0 >= t1 {
+            continue;
+        }
+        let pad = ((y1 - y0) * 0.08).max(1e-9);
+        let unit = if ch.contains("Ten") || ch.contains("Thrust") || ch.starts_with("Fair") {
+            "kN"
+        } else if ch.starts_with("PtfmR") || ch.starts_with("PtfmP") || ch.starts_with("PtfmY") {
+            "deg"
+        } else if ch == "RotSpeed" {
+            "rpm"
+        } else {
+            "m"
+        };
+        let mut chart = ChartBuilder::on(panel)
+            .margin(12)
+            .x_label_area_size(36)
+            .y_label_area_size(70)
+            .build_cartesian_2d(t0..t1, (y0 - pad)..(y1 + pad))
+            .map_err(|e| plot_err(out, e))?;
+        chart
+            .configure_mesh()
+            .x_desc("time [s]")
+            .y_desc(format!("{ch} [{unit}]"))
+            .label_style(("sans-serif", 14))
+            .draw()
+            .map_err(|e| plot_err(out, e))?;
+        for (k, (label, pts)) in series.into_iter().enumerate() {
+            let c = colours[k % colours.len()];
+            chart
+                .draw_series(LineSeries::new(pts, c.stroke_width(2)))
+                .map_err(|e| plot_err(out, e))?
+                .label(label)
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+        }
+        if runs.len() > 1 {
+            chart
+                .configure_series_labels()
+                .background_style(WHITE.mix(0.8))
+                .border_style(BLACK)
+                .label_font(("sans-serif", 14))
+                .draw()
+                .map_err(|e| plot_err(out, e))?;
+        }
+    }
+    root.present().map_err(|e| plot_err(out, e))?;
+    Ok(())
+}
+
+/// Parses `DIR` or `DIR=label` arguments.
+pub fn run_args(args: &[String]) -> Vec<(PathBuf, String)> {
+    args.iter()
+        .map(|a| match a.split_once('=') {
+            Some((d, l)) => (PathBuf::from(d), l.to_string()),
+            None => (
+                PathBuf::from(a),
+                Path::new(a)
+                    .file_name()
+                    .map(|f| f.to_string_lossy().to_string())
+                    .unwrap_or_default(),
+            ),
+        })
+        .collect()
+}
