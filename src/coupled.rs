@@ -141,7 +141,7 @@ pub fn run(case: &Case, cp: &Coupled, opts: &RunOptions) -> Result<RunReport, Er
     writer.write(0.0, &row)?;
     let static_wall = t_total.elapsed().as_secs_f64();
     let n_steps = (case.duration / case.dt - 1e-9).ceil() as usize;
-    let (mut t_platform, mut t_mooring) = (0.0, 0.0);
+    let (mut t_platform, mut t_mooring, mut t_strip_kin) = (0.0, 0.0, 0.0);
     let t_loop = Instant::now();
     let mut failure = None;
     let mut steps_done = 0;
@@ -153,6 +153,7 @@ pub fn run(case: &Case, cp: &Coupled, opts: &RunOptions) -> Result<RunReport, Er
             let tp = Instant::now();
             let (next, loads) = cp.model.step(&ps, case.dt, t0, &cp.waves, &moor);
             let thrust = loads.thrust;
+            t_strip_kin += loads.morison_seconds;
             t_platform += tp.elapsed().as_secs_f64();
             if !next.iter().all(|v| v.is_finite()) {
                 failure = Some(Error::Statics(format!(
@@ -206,7 +207,9 @@ pub fn run(case: &Case, cp: &Coupled, opts: &RunOptions) -> Result<RunReport, Er
             "static_wall_seconds": static_wall,
             "wall_seconds": wall,
             "platform_wall_seconds": t_platform,
+            "platform_morison_wall_seconds": t_strip_kin,
             "mooring_wall_seconds": t_mooring,
+            "mooring_kinematics_wall_seconds": backend.kinematics_seconds(),
             "real_time_factor": simulated / wall.max(1e-12),
             "node_steps_per_second": (steps_done * k * case.system.nodes_per_realization()) as f64 / wall.max(1e-12),
         }

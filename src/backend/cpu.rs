@@ -31,6 +31,7 @@ pub struct CpuBackend<W: WaterKinematics = UniformCurrent> {
     pub hold_kinematics: bool,
     held_u: Vec<V3>,
     held_a: Vec<V3>,
+    kinematics_seconds: f64,
 }
 
 impl<W: WaterKinematics> CpuBackend<W> {
@@ -48,6 +49,7 @@ impl<W: WaterKinematics> CpuBackend<W> {
             hold_kinematics: true,
             held_u: Vec::new(),
             held_a: Vec::new(),
+            kinematics_seconds: 0.0,
         };
         b.update_forces(0.0);
         b
@@ -92,12 +94,14 @@ impl<W: WaterKinematics> LineBackend for CpuBackend<W> {
         assert_eq!(fair_to.len(), fair_from.len());
         let hold = W::ACCELERATES && self.hold_kinematics;
         if hold {
+            let tk = std::time::Instant::now();
             // Kinematics at the start of the coupling step, node positions held.
             self.held_u.resize(self.state.x.len(), V3::ZERO);
             self.held_a.resize(self.state.x.len(), V3::ZERO);
             for ((x, u), a) in self.state.x.iter().zip(&mut self.held_u).zip(&mut self.held_a) {
                 (*u, *a) = self.water.at(*x, t0);
             }
+            self.kinematics_seconds += tk.elapsed().as_secs_f64();
         }
         let (sys, water, h, k) = (&self.sys, &self.water, self.h, self.substeps);
         let (held_u, held_a) = (&self.held_u, &self.held_a);
@@ -151,6 +155,10 @@ impl<W: WaterKinematics> LineBackend for CpuBackend<W> {
 
     fn end_forces(&self) -> &[EndForces] {
         &self.forces
+    }
+
+    fn kinematics_seconds(&self) -> f64 {
+        self.kinematics_seconds
     }
 
     fn positions(&self, realization: usize) -> Vec<V3> {

@@ -24,4 +24,10 @@ pub trait LineBackend: Send {
     fn end_forces(&self) -> &[EndForces];
     /// Node positions of one realization's lines [m] (node layout of [`MooringSystem`]).
     fn positions(&self, realization: usize) -> Vec<V3>;
+
+    /// Wall time spent evaluating time-varying water kinematics at the nodes so far [s]
+    /// (host-side only; 0 where it is not measured apart).
+    fn kinematics_seconds(&self) -> f64 {
+        0.0
+    }
 }

@@ -196,6 +196,8 @@ impl PlatformModel {
 #[derive(Clone, Copy, Debug, Default)]
 pub struct PlatformLoads {
     pub thrust: f64,
+    /// Wall time of the Morison strip loads (the wave kinematics at the strips) [s].
+    pub morison_seconds: f64,
 }
 
 /// State of the platform integrator: X^n and X^{n-1} (surge, sway, heave [m]; roll, pitch, yaw
@@ -248,15 +250,24 @@ impl PlatformModel {
         // Mooring load: global -> body.
         let (mf, mm) = split(mooring);
         let moor = join(t * mf, t * mm);
+        let t_morison = std::time::Instant::now();
+        let morison = self.morison_load(&t, &pos, &vel, &w, waves, time);
+        let morison_seconds = t_morison.elapsed().as_secs_f64();
         let f_all = join(f_inertia, m_inertia) - added_vel
             + self.gravity_load(&t)
             + self.buoyancy_load(&t)
-            + self.morison_load(&t, &pos, &vel, &w, waves, time)
+            + morison
             + f_thr
             + moor;
         let a = ms + cs * (h / 2.0);
         let rhs = f_all * (h * h) - (ms - cs * (h / 2.0)) * st.x_prev - (ks * (h * h) - ms * 2.0) * x;
         let next = a.lu().solve(&rhs).unwrap_or(x);
-        (next, PlatformLoads { thrust })
+        (
+            next,
+            PlatformLoads {
+                thrust,
+                morison_seconds,
+            },
+        )
     }
 }
