@@ -10,7 +10,7 @@ use crate::case::{Case, Coupled};
 use crate::line::kernel::EndForces;
 use crate::line::state::BatchState;
 use crate::motion::Pose;
-use crate::output::{write_atomic, SeriesWriter};
+use crate::output::SeriesWriter;
 use crate::platform::model::PlatformState;
 use crate::run::{fairleads, select_backend, RunOptions, RunReport};
 use crate::statics;
@@ -184,7 +184,7 @@ pub fn run(case: &Case, cp: &Coupled, opts: &RunOptions) -> Result<RunReport, Er
     let simulated = steps_done as f64 * case.dt;
     let (channels, steady) = writer.stats_json();
     let mp = &cp.model.mass;
-    let mut summary = json!({
+    let summary = json!({
         "case": case.path.display().to_string(),
         "stats_from": opts.stats_from,
         "channels": channels,
@@ -214,19 +214,5 @@ pub fn run(case: &Case, cp: &Coupled, opts: &RunOptions) -> Result<RunReport, Er
             "node_steps_per_second": (steps_done * k * case.system.nodes_per_realization()) as f64 / wall.max(1e-12),
         }
     });
-    if let Some(e) = &failure {
-        summary["run"]["error"] = json!(e.to_string());
-    }
-    summary["run"]["total_wall_seconds"] = json!(t_total.elapsed().as_secs_f64());
-    let text =
-        serde_json::to_string_pretty(&summary).map_err(|e| Error::io(&summary_path, std::io::Error::other(e)))?;
-    write_atomic(&summary_path, text.as_bytes())?;
-    match failure {
-        Some(e) => Err(e),
-        None => Ok(RunReport {
-            summary,
-            timeseries: ts_path,
-            summary_path,
-        }),
-    }
+    crate::run::finish(summary, failure, t_total, ts_path, summary_path)
 }

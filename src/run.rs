@@ -262,7 +262,7 @@ pub fn run(case: &Case, opts: &RunOptions) -> Result<RunReport, Error> {
     let node_steps = (steps_done * k * case.system.nodes_per_realization()) as f64;
     let simulated = steps_done as f64 * case.dt;
     let (channels, steady) = writer.stats_json();
-    let mut summary = json!({
+    let summary = json!({
         "case": case.path.display().to_string(),
         "stats_from": opts.stats_from,
         "channels": channels,
@@ -289,6 +289,18 @@ pub fn run(case: &Case, opts: &RunOptions) -> Result<RunReport, Error> {
             "real_time_factor": simulated / wall.max(1e-12),
         }
     });
+    finish(summary, failure, t_total, ts_path, summary_path)
+}
+
+/// Completes `summary` (error, total wall time), writes it atomically and returns the report, or
+/// the run's failure once its outputs are on disk.
+pub(crate) fn finish(
+    mut summary: serde_json::Value,
+    failure: Option<Error>,
+    t_total: Instant,
+    timeseries: PathBuf,
+    summary_path: PathBuf,
+) -> Result<RunReport, Error> {
     if let Some(e) = &failure {
         summary["run"]["error"] = json!(e.to_string());
     }
@@ -300,7 +312,7 @@ pub fn run(case: &Case, opts: &RunOptions) -> Result<RunReport, Error> {
         Some(e) => Err(e),
         None => Ok(RunReport {
             summary,
-            timeseries: ts_path,
+            timeseries,
             summary_path,
         }),
     }
