@@ -68,6 +68,10 @@ pub struct Waves {
     pub ramp: f64,
     /// Uniform current added to the velocity [m/s].
     pub current: V3,
+    /// Per component (e^{-2kh}, 1 / (1 - e^{-2kh}), the sum of a w max(w, 1) from this component
+    /// on),
+    /// for [`Waves::orbital`].
+    profile: Vec<(f64, f64, f64)>,
 }
 
 impl Waves {
@@ -79,7 +83,27 @@ impl Waves {
             depth,
             ramp: 0.0,
             current,
+            profile: vec![],
         }
+    }
+
+    /// Sorts the components by wave number and caches their depth-profile constants.
+    fn finish(mut self) -> Waves {
+        self.components.sort_by(|a, b| a.k.total_cmp(&b.k));
+        let mut bound = 0.0f64;
+        let mut profile: Vec<(f64, f64, f64)> = self
+            .components
+            .iter()
+            .rev()
+            .map(|c| {
+                bound += c.amplitude * c.omega * c.omega.max(1.0);
+                let e2kh = (-2.0 * c.k * self.depth).exp();
+                (e2kh, 1.0 / (1.0 - e2kh), bound)
+            })
+            .collect();
+        profile.reverse();
+        self.profile = profile;
+        self
     }
 
     /// A regular wave of height `height` [m] and period `period` [s], heading `direction_deg`.
@@ -98,7 +122,9 @@ impl Waves {
             depth,
             ramp,
             current,
+            profile: vec![],
         }
+        .finish()
     }
 
     /// A JONSWAP sea: `hs` [m], `tp` [s], `gamma`, discretised into `n` components, phases and
@@ -147,7 +173,9 @@ impl Waves {
             depth,
             ramp,
             current,
+            profile: vec![],
         }
+        .finish()
     }
 
     /// The ramp factor at time `t` (1 after the ramp).
@@ -172,14 +200,25 @@ impl Waves {
 
     /// Linear-wave velocity and acceleration [m/s, m/s^2] at `x` (zero above the SWL), without
     /// the current.
+    ///
+    /// The depth profiles use cosh(k (z + h)) / sinh(k h) = (E + e^{-2kh} / E) / (1 - e^{-2kh})
+    /// with E = e^{k z}: one exponential per component. Components come in increasing k, whose
+    /// profiles decay monotonically with depth, so the sum stops where a bound on all the
+    /// remaining terms falls below 1e-14 m/s (or m/s^2).
     pub fn orbital(&self, x: V3, t: f64) -> (V3, V3) {
         if x.z > 0.0 || self.components.is_empty() {
             return (V3::ZERO, V3::ZERO);
         }
         let s = x.x * self.direction.0 + x.y * self.direction.1;
         let (mut uh, mut w, mut ah, mut aw) = (0.0, 0.0, 0.0, 0.0);
-        for c in &self.components {
-            let (ch, sh) = depth_factors(c.k, x.z, self.depth);
+        for (c, &(e2kh, c_inv, bound)) in self.components.iter().zip(&self.profile) {
+            let e = (c.k * x.z).exp();
+            // tail = e^{-k(z + 2h)} <= E above the seabed: profiles <= 2 E / (1 - e^{-2kh}).
+            if 2.0 * e * c_inv * bound < 1e-14 {
+                break;
+            }
+            let tail = e2kh / e;
+            let (ch, sh) = ((e + tail) * c_inv, (e - tail) * c_inv);
             let th = c.k * s - c.omega * t + c.phase;
             let (sn, cs) = th.sin_cos();
             let aw1 = c.amplitude * c.omega;
@@ -191,20 +230,6 @@ impl Waves {
         let r = self.ramp_factor(t);
         let (dx, dy) = self.direction;
         (V3::new(uh * dx, uh * dy, w) * r, V3::new(ah * dx, ah * dy, aw) * r)
-    }
-}
-
-/// cosh(k (z + h)) / sinh(k h) and sinh(k (z + h)) / sinh(k h), without overflow in deep water.
-fn depth_factors(k: f64, z: f64, h: f64) -> (f64, f64) {
-    let kh = k * h;
-    if kh > 20.0 {
-        // Both tend to exp(k z) (1 +- exp(-2 k (z + h))).
-        let e = (k * z).exp();
-        let tail = (-2.0 * k * (z + h)).exp();
-        (e * (1.0 + tail), e * (1.0 - tail))
-    } else {
-        let s = kh.sinh();
-        ((k * (z + h)).cosh() / s, (k * (z + h)).sinh() / s)
     }
 }
 
