@@ -71,18 +71,19 @@ fn exp_r(x: real) -> real {
     return select(e * p, e / p, n < 0.0);
 }
 
-// cosh(k (z + h)) / sinh(k h) and sinh(k (z + h)) / sinh(k h), as depth_factors in src/waves.rs.
+// cosh(k (z + h)) / sinh(k h) and sinh(k (z + h)) / sinh(k h) as in Waves::orbital
+// (src/waves.rs): (E +- e^{-2kh} / E) / (1 - e^{-2kh}) with E = e^{k z}, exact and free of
+// overflow. (The CPU also stops summing once the remaining components are below 1e-14; the GPU
+// sums them all.)
 fn depth_factors(k: real, z: real, h: real) -> vec2<real> {
-    let kh = k * h;
-    if (kh > 20.0) {
-        let e = exp_r(k * z);
-        let tail = exp_r(-2.0 * k * (z + h));
-        return vec2<real>(e * (1.0 + tail), e * (1.0 - tail));
+    let e = exp_r(k * z);
+    let e2kh = exp_r(-2.0 * k * h);
+    let c_inv = 1.0 / (1.0 - e2kh);
+    if (e <= 0.0) {
+        return vec2<real>(0.0, 0.0);
     }
-    let a = exp_r(k * (z + h));
-    let b = exp_r(kh);
-    let s = 0.5 * (b - 1.0 / b);
-    return vec2<real>(0.5 * (a + 1.0 / a) / s, 0.5 * (a - 1.0 / a) / s);
+    let tail = e2kh / e;
+    return vec2<real>((e + tail) * c_inv, (e - tail) * c_inv);
 }
 
 // One component: amplitude [m], omega [rad/s], k [rad/m], phase at the step's start [rad]
