@@ -27,6 +27,7 @@ pub mod platform;
 pub mod plot;
 pub mod run;
 pub mod statics;
+pub mod stats;
 pub mod vec3;
 pub mod waves;
 

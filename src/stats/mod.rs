@@ -1,0 +1,6 @@
+//! Extreme-value and fatigue statistics of tension records (groundwork for the ensembles issue):
+//! ASTM E1049 rainflow counting, Miner damage on a T-N curve, and Gumbel fits of maxima.
+
+pub mod fatigue;
+pub mod gumbel;
+pub mod rainflow;
