@@ -77,19 +77,33 @@ pub struct Waves {
 impl Waves {
     /// No waves.
     pub fn still(depth: f64, current: V3) -> Waves {
-        Waves {
-            components: vec![],
-            direction: (1.0, 0.0),
-            depth,
-            ramp: 0.0,
-            current,
-            profile: vec![],
-        }
+        Waves::from_components(vec![], 0.0, depth, 0.0, current)
     }
 
-    /// Sorts the components by wave number and caches their depth-profile constants.
-    fn finish(mut self) -> Waves {
-        self.components.sort_by(|a, b| a.k.total_cmp(&b.k));
+    /// A sea of `components` heading `direction_deg`: sorted by wave number, with their
+    /// depth-profile constants cached for [`Waves::orbital`].
+    pub fn from_components(
+        mut components: Vec<Component>,
+        direction_deg: f64,
+        depth: f64,
+        ramp: f64,
+        current: V3,
+    ) -> Waves {
+        components.sort_by(|a, b| a.k.total_cmp(&b.k));
+        let d = direction_deg.to_radians();
+        let mut w = Waves {
+            components,
+            direction: (d.cos(), d.sin()),
+            depth,
+            ramp,
+            current,
+            profile: vec![],
+        };
+        w.cache_profiles();
+        w
+    }
+
+    fn cache_profiles(&mut self) {
         let mut bound = 0.0f64;
         let mut profile: Vec<(f64, f64, f64)> = self
             .components
@@ -103,7 +117,6 @@ impl Waves {
             .collect();
         profile.reverse();
         self.profile = profile;
-        self
     }
 
     /// A regular wave of height `height` [m] and period `period` [s], heading `direction_deg`.
@@ -115,16 +128,7 @@ impl Waves {
             k: wave_number(omega, depth, g),
             phase: 0.0,
         };
-        let d = direction_deg.to_radians();
-        Waves {
-            components: vec![c],
-            direction: (d.cos(), d.sin()),
-            depth,
-            ramp,
-            current,
-            profile: vec![],
-        }
-        .finish()
+        Waves::from_components(vec![c], direction_deg, depth, ramp, current)
     }
 
     /// A JONSWAP sea: `hs` [m], `tp` [s], `gamma`, discretised into `n` components, phases and
@@ -166,16 +170,7 @@ impl Waves {
         for c in &mut comps {
             c.amplitude *= scale;
         }
-        let d = direction_deg.to_radians();
-        Waves {
-            components: comps,
-            direction: (d.cos(), d.sin()),
-            depth,
-            ramp,
-            current,
-            profile: vec![],
-        }
-        .finish()
+        Waves::from_components(comps, direction_deg, depth, ramp, current)
     }
 
     /// The ramp factor at time `t` (1 after the ramp).

@@ -130,8 +130,9 @@ impl<W: WaterKinematics> LineBackend for CpuBackend<W> {
             };
             r.map_err(|e| (idx, e))
         };
-        let lines = self.state.lines_mut(sys);
         let result = if self.parallel {
+            // Disjoint views of every line for rayon: one small Vec per coupling step.
+            let lines = self.state.lines_mut(sys);
             lines
                 .into_par_iter()
                 .enumerate()
@@ -139,7 +140,10 @@ impl<W: WaterKinematics> LineBackend for CpuBackend<W> {
                 .collect::<Result<Vec<()>, _>>()
                 .map(|_| ())
         } else {
-            lines.into_iter().enumerate().try_for_each(run)
+            // Serially, line by line: nothing allocated per step.
+            let state = &mut self.state;
+            (0..state.realizations * n_lines)
+                .try_for_each(|idx| run((idx, state.line_mut(sys, idx / n_lines, idx % n_lines))))
         };
         if let Err((idx, nf)) = result {
             return Err(Error::NonFinite {
