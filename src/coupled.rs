@@ -60,21 +60,215 @@ fn pose(x: &Vector6<f64>) -> Pose {
     }
 }
 
-/// Runs a coupled case, streaming outputs as `run::run` does.
-pub fn run(case: &Case, cp: &Coupled, opts: &RunOptions) -> Result<RunReport, Error> {
-    let t_total = Instant::now();
-    std::fs::create_dir_all(&opts.out_dir).map_err(|e| Error::io(&opts.out_dir, e))?;
-    let ts_path = opts.out_dir.join("timeseries.csv");
-    let summary_path = opts.out_dir.join("summary.json");
+/// The initial state X^0 of a coupled case (offsets in m and deg).
+pub fn initial_state(cp: &Coupled) -> Vector6<f64> {
     let i = cp.initial;
-    let x0 = Vector6::new(
+    Vector6::new(
         i[0],
         i[1],
         i[2],
         i[3].to_radians(),
         i[4].to_radians(),
         i[5].to_radians(),
+    )
+}
+
+/// Wall time of the parts of a coupled step [s].
+#[derive(Clone, Copy, Debug, Default)]
+pub struct CoupledTimings {
+    pub platform: f64,
+    pub platform_morison: f64,
+    pub mooring: f64,
+}
+
+/// `realizations` coupled floating systems advancing together: each its own platform and sea
+/// (`seas[r]`), all their lines in one line backend (realization-major, as the backend indexes
+/// them). Per coupling step the platforms step (in parallel when there are several), every
+/// fairlead's motion goes to the backend at once, and every fairlead force comes back at once.
+pub struct CoupledBatch<'a> {
+    case: &'a Case,
+    seas: Vec<&'a Coupled>,
+    pub backend: Box<dyn LineBackend + 'a>,
+    states: Vec<PlatformState>,
+    from: Vec<V3>,
+    to: Vec<V3>,
+    next: Vec<Vector6<f64>>,
+    moor: Vec<Vector6<f64>>,
+    thrust: Vec<f64>,
+    morison_seconds: Vec<f64>,
+    pub steps_done: usize,
+    pub timings: CoupledTimings,
+}
+
+impl<'a> CoupledBatch<'a> {
+    /// The batch at t = 0: every platform at its initial offsets, the lines in `backend` at their
+    /// static shape for those offsets.
+    pub fn new(case: &'a Case, seas: Vec<&'a Coupled>, backend: Box<dyn LineBackend + 'a>) -> CoupledBatch<'a> {
+        let n_lines = case.system.lines.len();
+        let r = seas.len();
+        assert_eq!(backend.realizations(), r, "one sea per realization of the backend");
+        let states: Vec<PlatformState> = seas
+            .iter()
+            .map(|cp| {
+                let x0 = initial_state(cp);
+                PlatformState { x: x0, x_prev: x0 }
+            })
+            .collect();
+        let mut from = vec![V3::ZERO; r * n_lines];
+        for (st, f) in states.iter().zip(from.chunks_mut(n_lines)) {
+            fairleads(case, &pose(&st.x), f);
+        }
+        let mut b = CoupledBatch {
+            case,
+            seas,
+            backend,
+            next: states.iter().map(|s| s.x).collect(),
+            states,
+            to: from.clone(),
+            from,
+            moor: vec![Vector6::zeros(); r],
+            thrust: vec![0.0; r],
+            morison_seconds: vec![0.0; r],
+            steps_done: 0,
+            timings: CoupledTimings::default(),
+        };
+        b.mooring_loads();
+        b
+    }
+
+    fn mooring_loads(&mut self) {
+        let n_lines = self.case.system.lines.len();
+        let forces = self.backend.end_forces();
+        for (r, st) in self.states.iter().enumerate() {
+            let span = r * n_lines..(r + 1) * n_lines;
+            self.moor[r] = mooring_load(&forces[span.clone()], &self.from[span], pose(&st.x).translation);
+        }
+    }
+
+    /// Number of realizations.
+    pub fn realizations(&self) -> usize {
+        self.seas.len()
+    }
+
+    /// Time at the end of the steps done [s].
+    pub fn time(&self) -> f64 {
+        self.steps_done as f64 * self.case.dt
+    }
+
+    /// One coupling step of every realization. On a non-finite platform or line, the error names
+    /// the realization.
+    pub fn step(&mut self) -> Result<(), Error> {
+        let case = self.case;
+        let n_lines = case.system.lines.len();
+        let t0 = self.steps_done as f64 * case.dt;
+        let t1 = t0 + case.dt;
+        let tp = Instant::now();
+        {
+            let work = |(((cp, st), moor), ((next, thrust), ms)): (
+                ((&&Coupled, &PlatformState), &Vector6<f64>),
+                ((&mut Vector6<f64>, &mut f64), &mut f64),
+            )| {
+                let (x, loads) = cp.model.step(st, case.dt, t0, &cp.waves, moor);
+                *next = x;
+                *thrust = loads.thrust;
+                *ms += loads.morison_seconds;
+            };
+            let lhs = self.seas.iter().zip(&self.states).zip(&self.moor);
+            let rhs = self
+                .next
+                .iter_mut()
+                .zip(&mut self.thrust)
+                .zip(&mut self.morison_seconds);
+            if self.seas.len() > 1 {
+                use rayon::prelude::*;
+                let lhs: Vec<_> = lhs.collect();
+                let rhs: Vec<_> = rhs.collect();
+                lhs.into_par_iter().zip(rhs).for_each(work);
+            } else {
+                lhs.zip(rhs).for_each(work);
+            }
+        }
+        self.timings.platform += tp.elapsed().as_secs_f64();
+        self.timings.platform_morison = self.morison_seconds.iter().sum();
+        for (r, next) in self.next.iter().enumerate() {
+            if !next.iter().all(|v| v.is_finite()) {
+                return Err(Error::PlatformNonFinite {
+                    realization: r,
+                    time: t1,
+                });
+            }
+        }
+        for (next, to) in self.next.iter().zip(self.to.chunks_mut(n_lines)) {
+            fairleads(case, &pose(next), to);
+        }
+        let tm = Instant::now();
+        self.backend.step(t0, &self.from, &self.to)?;
+        self.timings.mooring += tm.elapsed().as_secs_f64();
+        for (st, next) in self.states.iter_mut().zip(&self.next) {
+            st.x_prev = st.x;
+            st.x = *next;
+        }
+        std::mem::swap(&mut self.from, &mut self.to);
+        self.mooring_loads();
+        self.steps_done += 1;
+        Ok(())
+    }
+
+    /// Realization `r`'s output row (channel_names order) at the current time.
+    pub fn fill_row(&self, r: usize, row: &mut [f64]) {
+        let n_lines = self.case.system.lines.len();
+        let cp = self.seas[r];
+        let x = &self.states[r].x;
+        let t = self.time();
+        for k in 0..3 {
+            row[k] = x[k];
+            row[3 + k] = x[3 + k].to_degrees();
+        }
+        row[6] = cp.waves.elevation(0.0, 0.0, t);
+        let forces = &self.backend.end_forces()[r * n_lines..(r + 1) * n_lines];
+        for (l, f) in forces.iter().enumerate() {
+            row[7 + l] = f.fairlead.norm();
+            row[7 + n_lines + l] = f.anchor_tension;
+            row[7 + 2 * n_lines + 3 * l] = f.fairlead.x;
+            row[7 + 2 * n_lines + 3 * l + 1] = f.fairlead.y;
+            row[7 + 2 * n_lines + 3 * l + 2] = f.fairlead.z;
+        }
+        let n = row.len();
+        row[n - 2] = if self.steps_done == 0 { 0.0 } else { self.thrust[r] };
+        row[n - 1] = cp
+            .model
+            .rotor
+            .as_ref()
+            .map(|rt| rt.speed * 30.0 / std::f64::consts::PI)
+            .unwrap_or(0.0);
+    }
+}
+
+/// The CPU line backend of one realization of a coupled case: with its sea's kinematics at the
+/// nodes when there are waves, else `fallback` (the selected backend for still water).
+pub fn cpu_backend_for(case: &Case, cp: &Coupled, st: &crate::statics::Statics) -> Box<dyn LineBackend> {
+    let state = BatchState::at_rest(&case.system, &st.positions, 1);
+    if cp.waves.components.is_empty() {
+        return Box::new(crate::run::cpu_backend(case, st, 1));
+    }
+    let mut b = CpuBackend::new(
+        case.system.clone(),
+        state,
+        cp.waves.clone(),
+        case.mooring.h,
+        case.mooring.substeps,
     );
+    b.hold_kinematics = case.spec.simulation.kinematics == KinematicsRefresh::Coupling;
+    Box::new(b)
+}
+
+/// Runs a coupled case, streaming outputs as `run::run` does.
+pub fn run(case: &Case, cp: &Coupled, opts: &RunOptions) -> Result<RunReport, Error> {
+    let t_total = Instant::now();
+    std::fs::create_dir_all(&opts.out_dir).map_err(|e| Error::io(&opts.out_dir, e))?;
+    let ts_path = opts.out_dir.join("timeseries.csv");
+    let summary_path = opts.out_dir.join("summary.json");
+    let x0 = initial_state(cp);
     let st = statics::solve(&case.system, &pose(&x0), &case.water, &case.statics)?;
     let n_lines = case.system.lines.len();
     let choice = opts.backend.unwrap_or(case.spec.simulation.backend);
@@ -93,92 +287,41 @@ pub fn run(case: &Case, cp: &Coupled, opts: &RunOptions) -> Result<RunReport, Er
             "use kinematics = \"coupling\" (the default), or --backend cpu",
         ));
     }
-    let mut backend: Box<dyn LineBackend> = if adapter.is_none() && waves_on {
-        // The CPU path with the waves' kinematics at the line nodes.
-        let state = BatchState::at_rest(&case.system, &st.positions, 1);
-        let mut b = CpuBackend::new(
-            case.system.clone(),
-            state,
-            cp.waves.clone(),
-            case.mooring.h,
-            case.mooring.substeps,
-        );
-        b.hold_kinematics = case.spec.simulation.kinematics == KinematicsRefresh::Coupling;
-        Box::new(b)
+    let backend: Box<dyn LineBackend> = if adapter.is_none() {
+        cpu_backend_for(case, cp, &st)
     } else {
         sel.backend
     };
     let mut writer = SeriesWriter::create(&ts_path, channel_names(n_lines), opts.stats_from)?;
     let mut row = vec![0.0; writer.names.len()];
-    let mut ps = PlatformState { x: x0, x_prev: x0 };
-    let (mut from, mut to) = (vec![V3::ZERO; n_lines], vec![V3::ZERO; n_lines]);
-    fairleads(case, &pose(&ps.x), &mut from);
-    let mut moor = mooring_load(backend.end_forces(), &from, pose(&ps.x).translation);
-    let rpm = cp
-        .model
-        .rotor
-        .as_ref()
-        .map(|r| r.speed * 30.0 / std::f64::consts::PI)
-        .unwrap_or(0.0);
-    let fill = |row: &mut [f64], x: &Vector6<f64>, t: f64, forces: &[EndForces], thrust: f64| {
-        for k in 0..3 {
-            row[k] = x[k];
-            row[3 + k] = x[3 + k].to_degrees();
-        }
-        row[6] = cp.waves.elevation(0.0, 0.0, t);
-        for (l, f) in forces.iter().enumerate() {
-            row[7 + l] = f.fairlead.norm();
-            row[7 + n_lines + l] = f.anchor_tension;
-            row[7 + 2 * n_lines + 3 * l] = f.fairlead.x;
-            row[7 + 2 * n_lines + 3 * l + 1] = f.fairlead.y;
-            row[7 + 2 * n_lines + 3 * l + 2] = f.fairlead.z;
-        }
-        let n = row.len();
-        row[n - 2] = thrust;
-        row[n - 1] = rpm;
-    };
-    fill(&mut row, &ps.x, 0.0, backend.end_forces(), 0.0);
+    let mut batch = CoupledBatch::new(case, vec![cp], backend);
+    batch.fill_row(0, &mut row);
     writer.write(0.0, &row)?;
     let static_wall = t_total.elapsed().as_secs_f64();
     let n_steps = (case.duration / case.dt - 1e-9).ceil() as usize;
-    let (mut t_platform, mut t_mooring, mut t_strip_kin) = (0.0, 0.0, 0.0);
     let t_loop = Instant::now();
     let mut failure = None;
-    let mut steps_done = 0;
     // On a rayon worker, as in run::run: the backend's fork-join then stays inside the pool.
     rayon::scope(|_| -> Result<(), Error> {
         for n in 0..n_steps {
-            let t0 = n as f64 * case.dt;
-            let t1 = t0 + case.dt;
-            let tp = Instant::now();
-            let (next, loads) = cp.model.step(&ps, case.dt, t0, &cp.waves, &moor);
-            let thrust = loads.thrust;
-            t_strip_kin += loads.morison_seconds;
-            t_platform += tp.elapsed().as_secs_f64();
-            if !next.iter().all(|v| v.is_finite()) {
-                failure = Some(Error::Statics(format!(
-                    "the platform state became non-finite at t = {t1:.3} s"
-                )));
-                break;
-            }
-            fairleads(case, &pose(&next), &mut to);
-            let tm = Instant::now();
-            if let Err(e) = backend.step(t0, &from, &to) {
+            if let Err(e) = batch.step() {
                 failure = Some(e);
                 break;
             }
-            t_mooring += tm.elapsed().as_secs_f64();
-            ps = PlatformState { x: next, x_prev: ps.x };
-            std::mem::swap(&mut from, &mut to);
-            moor = mooring_load(backend.end_forces(), &from, pose(&ps.x).translation);
-            steps_done += 1;
             if (n + 1) % case.output_every == 0 {
-                fill(&mut row, &ps.x, t1, backend.end_forces(), thrust);
-                writer.write(t1, &row)?;
+                batch.fill_row(0, &mut row);
+                writer.write(batch.time(), &row)?;
             }
         }
         Ok(())
     })?;
+    let steps_done = batch.steps_done;
+    let CoupledTimings {
+        platform: t_platform,
+        platform_morison: t_strip_kin,
+        mooring: t_mooring,
+    } = batch.timings;
+    let backend = batch.backend;
     let wall = t_loop.elapsed().as_secs_f64();
     let (h, k) = backend.mooring_step();
     let simulated = steps_done as f64 * case.dt;

@@ -26,6 +26,13 @@ pub enum Error {
         time: f64,
     },
 
+    /// The platform of a coupled run blew up.
+    #[error(
+        "the platform state became non-finite at t = {time:.3} s in realization {realization}; the output so far is kept\n  \
+         fix: lower `simulation.dt`, or check the platform's inputs (mass, damping, stiffness, waves)"
+    )]
+    PlatformNonFinite { realization: usize, time: f64 },
+
     /// Reading or writing a file failed.
     #[error("{path}: {source}")]
     Io {
