@@ -33,7 +33,7 @@ struct Globals {
     seabed: vec4<real>,
     // seabed z [m], unused x3
     seabed_z: vec4<real>,
-    // wave field: direction cos, sin, water depth [m], ramp factor at the kinematics' time
+    // wave time: t_kin - t_epoch, t_kin [s] (see airy_at), unused x2
     waves: vec4<real>,
 }
 
@@ -49,8 +49,10 @@ struct Counts {
     // wave components bound; 1 when per-node kinematics are held in `kin`
     wave_count: u32,
     kin_held: u32,
-    _pad0: u32,
-    _pad1: u32,
+    // global index of the chunk's first realization; 1 when each realization has its own sea
+    // (wave_components holds one sea per realization), 0 when all share sea 0
+    first_realization: u32,
+    sea_per_realization: u32,
 }
 
 // Symmetric 3x3 matrix: diagonal (xx, yy, zz) and off-diagonal (xy, xz, yz).

@@ -86,23 +86,26 @@ fn depth_factors(k: real, z: real, h: real) -> vec2<real> {
     return vec2<real>((e + tail) * c_inv, (e - tail) * c_inv);
 }
 
-// One component: amplitude [m], omega [rad/s], k [rad/m], phase at the step's start [rad]
-// (phi - omega t0, reduced modulo 2 pi on the host).
-// Wave field: direction (cos, sin), depth, ramp factor at t0.
-fn airy_at(pos: vec3<real>, count: u32, field: vec4<real>) -> WaterKin {
+// One sea, at wave_components[base]: a header (direction cos, sin, water depth, ramp time [s])
+// and `count` components: amplitude [m], omega [rad/s], k [rad/m], phase [rad] at the sea's
+// epoch (phi - omega t_e, reduced modulo 2 pi on the host). `tw` = (t - t_e, t): the phase at t is
+// phase - omega (t - t_e), with t - t_e kept short so that f32 never sees a large time.
+fn airy_at(pos: vec3<real>, count: u32, base: u32, tw: vec2<real>) -> WaterKin {
     // Components are bound by the module that includes this file (step.wgsl, terms.wgsl).
     var u = vec3<real>(0.0, 0.0, 0.0);
     var a = vec3<real>(0.0, 0.0, 0.0);
     if (pos.z > 0.0 || count == 0u) {
         return WaterKin(u, a);
     }
+    let field = wave_components[base];
     let s = pos.x * field.x + pos.y * field.y;
     var uh = real(0.0);
     var w = real(0.0);
     var ah = real(0.0);
     var aw = real(0.0);
     for (var j = 0u; j < count; j++) {
-        let c = wave_components[j];
+        var c = wave_components[base + 1u + j];
+        c.w = c.w - c.y * tw.x;
         let f = depth_factors(c.z, pos.z, field.z);
         let sc = sin_cos_r(c.z * s + c.w);
         let aw1 = c.x * c.y;
@@ -111,6 +114,10 @@ fn airy_at(pos: vec3<real>, count: u32, field: vec4<real>) -> WaterKin {
         ah = ah + aw1 * c.y * f.x * sc.x;
         aw = aw - aw1 * c.y * f.y * sc.y;
     }
-    let r = field.w;
+    // Ramp (CPU twin: Waves::ramp_factor): 0.5 (1 - cos(pi t / T)) for t < T.
+    var r = real(1.0);
+    if (field.w > 0.0 && tw.y < field.w) {
+        r = 0.5 * (1.0 - sin_cos_r(3.14159265358979323846 * tw.y / field.w).y);
+    }
     return WaterKin(vec3<real>(uh * field.x, uh * field.y, w) * r, vec3<real>(ah * field.x, ah * field.y, aw) * r);
 }

@@ -27,7 +27,7 @@
 // 0: set when a value became non-finite, 1: lowest such node (global index), 2: lowest substep
 @group(0) @binding(10) var<storage, read_write> flags: array<atomic<u32>, 4>;
 
-// Wave components (amplitude, omega, k, phase at the kinematics' time), at least one record.
+// Seas: per sea a header and wave_count components (see airy_at in kinematics.wgsl).
 @group(0) @binding(11) var<storage, read> wave_components: array<vec4<real>>;
 // two per node: water velocity and acceleration held over the coupling step (when kin_held)
 @group(0) @binding(12) var<storage, read_write> kin: array<vec4<real>>;
@@ -281,7 +281,9 @@ fn kinematics_pass(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_w
     let node_ref = refs[ln];
     let d = nodes[2u * gn].xyz;
     let pos = vec3<real>(node_ref.x + d.x, node_ref.y + d.y, node_ref.z + d.z + globals.seabed_z.x);
-    let w = airy_at(pos, counts.wave_count, globals.waves);
+    let r = counts.first_realization + gn / counts.nodes_per_realization;
+    let base = r * counts.sea_per_realization * (counts.wave_count + 1u);
+    let w = airy_at(pos, counts.wave_count, base, globals.waves.xy);
     kin[2u * gn] = vec4<real>(w.velocity + globals.current.xyz, 0.0);
     kin[2u * gn + 1u] = vec4<real>(w.acceleration, 0.0);
 }

@@ -16,7 +16,7 @@ struct TestCounts {
 @group(0) @binding(12) var<uniform> test_counts: TestCounts;
 @group(0) @binding(13) var<storage, read> wave_components: array<vec4<real>>;
 
-// in: position, (count, _, _, _), field (cos, sin, depth, ramp) -> out: velocity, acceleration,
+// in: position, (count, base, t - t_epoch, t), unused -> out: velocity, acceleration,
 // (sin, cos, exp) of in[3].xyz's x, y
 @compute @workgroup_size(WG_SIZE)
 fn test_kinematics(@builtin(global_invocation_id) gid: vec3<u32>) {
@@ -25,7 +25,8 @@ fn test_kinematics(@builtin(global_invocation_id) gid: vec3<u32>) {
         return;
     }
     let b = c * IN_STRIDE;
-    let w = airy_at(test_in[b].xyz, u32(test_in[b + 1u].x), test_in[b + 2u]);
+    let k = test_in[b + 1u];
+    let w = airy_at(test_in[b].xyz, u32(k.x), u32(k.y), k.zw);
     test_out[c * OUT_STRIDE] = vec4<real>(w.velocity, 0.0);
     test_out[c * OUT_STRIDE + 1u] = vec4<real>(w.acceleration, 0.0);
     let sc = sin_cos_r(test_in[b + 3u].x);

@@ -163,30 +163,21 @@ impl<'a> CoupledBatch<'a> {
         let t0 = self.steps_done as f64 * case.dt;
         let t1 = t0 + case.dt;
         let tp = Instant::now();
-        {
-            let work = |(((cp, st), moor), ((next, thrust), ms)): (
-                ((&&Coupled, &PlatformState), &Vector6<f64>),
-                ((&mut Vector6<f64>, &mut f64), &mut f64),
-            )| {
-                let (x, loads) = cp.model.step(st, case.dt, t0, &cp.waves, moor);
-                *next = x;
-                *thrust = loads.thrust;
-                *ms += loads.morison_seconds;
-            };
-            let lhs = self.seas.iter().zip(&self.states).zip(&self.moor);
-            let rhs = self
-                .next
-                .iter_mut()
-                .zip(&mut self.thrust)
-                .zip(&mut self.morison_seconds);
-            if self.seas.len() > 1 {
-                use rayon::prelude::*;
-                let lhs: Vec<_> = lhs.collect();
-                let rhs: Vec<_> = rhs.collect();
-                lhs.into_par_iter().zip(rhs).for_each(work);
-            } else {
-                lhs.zip(rhs).for_each(work);
-            }
+        let (seas, states, moor) = (&self.seas, &self.states, &self.moor);
+        let step_one = |r: usize| {
+            let cp = seas[r];
+            cp.model.step(&states[r], case.dt, t0, &cp.waves, &moor[r])
+        };
+        let stepped: Vec<_> = if seas.len() > 1 {
+            use rayon::prelude::*;
+            (0..seas.len()).into_par_iter().map(step_one).collect()
+        } else {
+            vec![step_one(0)]
+        };
+        for (r, (x, loads)) in stepped.into_iter().enumerate() {
+            self.next[r] = x;
+            self.thrust[r] = loads.thrust;
+            self.morison_seconds[r] += loads.morison_seconds;
         }
         self.timings.platform += tp.elapsed().as_secs_f64();
         self.timings.platform_morison = self.morison_seconds.iter().sum();

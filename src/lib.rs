@@ -20,6 +20,7 @@ pub mod backend;
 pub mod bench;
 pub mod case;
 pub mod coupled;
+pub mod ensemble;
 pub mod error;
 pub mod gpu;
 pub mod kinematics;

@@ -65,6 +65,54 @@ enum Cmd {
         #[arg(long)]
         quiet: bool,
     },
+    /// Run N realizations of the case's random sea together (one GPU batch, or spread over the CPU
+    /// cores) and write DIR/realizations.csv (statistics and fatigue damage per realization),
+    /// DIR/ensemble.json (statistics across them: maxima, Gumbel fits, damage per hour) and
+    /// DIR/plots/*.png. Each finished realization is kept in DIR/realizations/, so a killed run
+    /// continues with --resume.
+    Ensemble {
+        case: PathBuf,
+        /// Number of realizations.
+        #[arg(long)]
+        realizations: usize,
+        /// First realization index (for shards: --first 100 --realizations 100 runs 100..199).
+        #[arg(long, default_value_t = 0)]
+        first: usize,
+        /// Output folder (created if missing).
+        #[arg(long)]
+        out: PathBuf,
+        /// Line backend: auto, cpu or gpu. Default: the case's `simulation.backend`.
+        #[arg(long)]
+        backend: Option<BackendChoice>,
+        /// GPU precision, f32 or f64. Default: the case's `simulation.precision`.
+        #[arg(long)]
+        precision: Option<Precision>,
+        /// Comma-separated realization indexes whose time series are written
+        /// (DIR/series/r000017/timeseries.csv).
+        #[arg(long, value_delimiter = ',')]
+        keep_series: Vec<usize>,
+        /// Continue the ensemble already in DIR, skipping the realizations it holds.
+        #[arg(long)]
+        resume: bool,
+        /// Realizations per GPU batch (default: the case's `ensemble.batch`, else up to 4096).
+        #[arg(long)]
+        batch: Option<usize>,
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        sets: Vec<String>,
+        /// No progress bar.
+        #[arg(long)]
+        quiet: bool,
+    },
+    /// Merge ensemble shards (folders of `vfmoor ensemble` runs of the same case with disjoint
+    /// --first/--realizations ranges) into the outputs one run would give.
+    Merge {
+        /// Shard folders.
+        #[arg(required = true)]
+        dirs: Vec<PathBuf>,
+        /// Output folder.
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// Plot channels of one or more runs' timeseries.csv into a PNG (one panel per channel, one
     /// line per run).
     Plot {
@@ -144,6 +192,52 @@ fn parse_offset(s: &str) -> Result<[f64; 6]> {
     Ok([v[0], v[1], v[2], v[3], v[4], v[5]])
 }
 
+/// The headline of an ensemble: realizations, throughput, and per fairlead the most probable
+/// maximum and the damage per hour.
+fn print_ensemble(doc: &serde_json::Value, out: &std::path::Path) {
+    let r = &doc["realizations"];
+    let run = &doc["run"];
+    println!(
+        "realizations {}..{}: {} completed, {} failed; {:.1} realization-seconds per wall second ({})",
+        r["first"],
+        r["last"],
+        r["completed"],
+        r["failed"],
+        run["realization_seconds_per_wall_second"].as_f64().unwrap_or(0.0),
+        run["backend"].as_str().unwrap_or("merged shards")
+    );
+    if let Some(h) = doc["hs"]["mean"].as_f64() {
+        println!(
+            "  Hs from WaveElev: mean {h:.3} m over {} realizations",
+            doc["hs"]["realizations"]
+        );
+    }
+    for (name, m) in doc["maxima"]
+        .as_object()
+        .into_iter()
+        .flatten()
+        .filter(|(n, _)| n.starts_with("FairTen"))
+    {
+        let g = &m["gumbel"]["max_likelihood"];
+        let d = doc["fatigue"][name]["mean_damage_per_hour"]
+            .as_f64()
+            .unwrap_or(f64::NAN);
+        println!(
+            "  {name}: {} maxima, mean {:.1} kN; Gumbel (ML) most probable {:.1} kN, p90 {:.1} kN; damage {:.3e} per hour",
+            m["samples"],
+            m["mean"].as_f64().unwrap_or(f64::NAN) / 1e3,
+            g["most_probable_maximum"].as_f64().unwrap_or(f64::NAN) / 1e3,
+            g["p90"].as_f64().unwrap_or(f64::NAN) / 1e3,
+            d
+        );
+    }
+    println!(
+        "results: {} and {}",
+        out.join("realizations.csv").display(),
+        out.join("ensemble.json").display()
+    );
+}
+
 fn real_main() -> Result<()> {
     let cli = Cli::parse();
     match cli.cmd {
@@ -218,6 +312,37 @@ fn real_main() -> Result<()> {
                 rep.timeseries.display(),
                 rep.summary_path.display()
             );
+        }
+        Cmd::Ensemble {
+            case,
+            realizations,
+            first,
+            out,
+            backend,
+            precision,
+            keep_series,
+            resume,
+            batch,
+            sets,
+            quiet,
+        } => {
+            let opts = vfmoor::ensemble::EnsembleOptions {
+                out_dir: out.clone(),
+                first,
+                count: realizations,
+                backend,
+                precision,
+                keep_series,
+                resume,
+                progress: !quiet,
+                batch,
+            };
+            let doc = vfmoor::ensemble::run(&case, &sets, &opts)?;
+            print_ensemble(&doc, &out);
+        }
+        Cmd::Merge { dirs, out } => {
+            let doc = vfmoor::ensemble::merge(&dirs, &out)?;
+            print_ensemble(&doc, &out);
         }
         Cmd::Plot {
             runs,

@@ -58,25 +58,24 @@ pub struct Selected {
     pub note: Option<String>,
 }
 
-/// Makes the line backend for `realizations` copies of the case's static state. `auto` takes a
-/// real GPU when one is present and the CPU path otherwise (a software adapter is slower than
-/// the CPU path, so only `gpu` uses one).
-pub fn select_backend(
+/// Where a backend request lands on this machine.
+pub enum Resolved {
+    /// The CPU path, with why `auto` fell back to it, if it did.
+    Cpu {
+        note: Option<String>,
+    },
+    Gpu(Arc<GpuContext>),
+}
+
+/// Resolves a backend request against the machine. `auto` takes a real GPU when one is present
+/// and the CPU path otherwise (a software adapter is slower than the CPU path, so only `gpu`
+/// uses one).
+pub fn resolve_backend(
     case: &Case,
-    st: &Statics,
-    realizations: usize,
     choice: BackendChoice,
     precision: Precision,
     ctx: Option<Arc<GpuContext>>,
-) -> Result<Selected, Error> {
-    let cpu = |note: Option<String>| {
-        Ok(Selected {
-            backend: Box::new(cpu_backend(case, st, realizations)),
-            adapter: None,
-            precision: Precision::F64,
-            note,
-        })
-    };
+) -> Result<Resolved, Error> {
     let ctx = match (choice, ctx) {
         (BackendChoice::Cpu, _) => {
             if precision == Precision::F32 {
@@ -87,26 +86,54 @@ pub fn select_backend(
                     "use --precision f64 with --backend cpu",
                 ));
             }
-            return cpu(None);
+            return Ok(Resolved::Cpu { note: None });
         }
         (_, Some(c)) => c,
         (BackendChoice::Gpu, None) => Arc::new(GpuContext::new(true)?),
         (BackendChoice::Auto, None) => match GpuContext::new(false) {
             Ok(c) => Arc::new(c),
             Err(e) => {
-                return cpu(Some(format!(
-                    "backend auto: no real GPU, using the CPU path ({})",
-                    e.to_string().lines().next().unwrap_or("")
-                )))
+                return Ok(Resolved::Cpu {
+                    note: Some(format!(
+                        "backend auto: no real GPU, using the CPU path ({})",
+                        e.to_string().lines().next().unwrap_or("")
+                    )),
+                })
             }
         },
     };
     if choice == BackendChoice::Auto && precision == Precision::F64 && !ctx.adapter.shader_f64 {
-        return cpu(Some(format!(
-            "backend auto: {} has no f64, using the CPU path (or ask for --precision f32)",
-            ctx.adapter.name
-        )));
+        return Ok(Resolved::Cpu {
+            note: Some(format!(
+                "backend auto: {} has no f64, using the CPU path (or ask for --precision f32)",
+                ctx.adapter.name
+            )),
+        });
     }
+    Ok(Resolved::Gpu(ctx))
+}
+
+/// Makes the line backend for `realizations` copies of the case's static state, as
+/// [`resolve_backend`] decides.
+pub fn select_backend(
+    case: &Case,
+    st: &Statics,
+    realizations: usize,
+    choice: BackendChoice,
+    precision: Precision,
+    ctx: Option<Arc<GpuContext>>,
+) -> Result<Selected, Error> {
+    let ctx = match resolve_backend(case, choice, precision, ctx)? {
+        Resolved::Cpu { note } => {
+            return Ok(Selected {
+                backend: Box::new(cpu_backend(case, st, realizations)),
+                adapter: None,
+                precision: Precision::F64,
+                note,
+            })
+        }
+        Resolved::Gpu(ctx) => ctx,
+    };
     let adapter = ctx.adapter.clone();
     let b = gpu_backend(
         case,
@@ -174,7 +201,7 @@ pub fn gpu_backend(
         ctx,
         case.system.clone(),
         &state,
-        water,
+        &[water],
         case.mooring.h,
         case.mooring.substeps,
         opts,

@@ -88,6 +88,10 @@ impl<W: WaterKinematics> LineBackend for CpuBackend<W> {
         (self.h, self.substeps)
     }
 
+    fn set_serial(&mut self) {
+        self.parallel = false;
+    }
+
     fn step(&mut self, t0: f64, fair_from: &[V3], fair_to: &[V3]) -> Result<(), Error> {
         let n_lines = self.sys.lines.len();
         assert_eq!(fair_from.len(), self.state.realizations * n_lines);

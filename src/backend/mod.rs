@@ -30,4 +30,7 @@ pub trait LineBackend: Send {
     fn kinematics_seconds(&self) -> f64 {
         0.0
     }
+
+    /// Steps on the calling thread only (for ensembles spread over the cores by realization).
+    fn set_serial(&mut self) {}
 }

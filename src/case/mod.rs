@@ -108,6 +108,107 @@ impl Case {
     }
 }
 
+/// Keys `[[ensemble.vary]]` may draw: those that change a realization's sea, wind or rotor
+/// speed but not its lines, steps or initial state, so that realizations batch together.
+pub const VARY_KEYS: [&str; 9] = [
+    "waves.hs",
+    "waves.tp",
+    "waves.gamma",
+    "waves.height",
+    "waves.period",
+    "waves.direction",
+    "wind.speed",
+    "wind.direction",
+    "rotor.rpm",
+];
+
+fn validate_ensemble(spec: &CaseFile, file: &Path) -> Result<(), Error> {
+    let e = &spec.ensemble;
+    non_negative(
+        file,
+        "ensemble.stats_from",
+        e.stats_from,
+        "start of the statistics in s",
+    )?;
+    if e.stats_from >= spec.simulation.duration {
+        return Err(Error::input(
+            file,
+            "ensemble.stats_from",
+            format!(
+                "= {} s leaves nothing of the {} s record",
+                e.stats_from, spec.simulation.duration
+            ),
+            "give a start before simulation.duration",
+        ));
+    }
+    if let Some(w) = e.window {
+        positive(file, "ensemble.window", w, "extreme-value window in s, e.g. 3600")?;
+        if w > spec.simulation.duration - e.stats_from + 1e-9 {
+            return Err(Error::input(
+                file,
+                "ensemble.window",
+                format!(
+                    "= {w} s is longer than the record after stats_from ({} s)",
+                    spec.simulation.duration - e.stats_from
+                ),
+                "shorten the window or lengthen simulation.duration",
+            ));
+        }
+    }
+    if e.batch == Some(0) {
+        return Err(Error::input(
+            file,
+            "ensemble.batch",
+            "= 0",
+            "give at least 1 realization per batch",
+        ));
+    }
+    for (i, v) in e.vary.iter().enumerate() {
+        let key = format!("ensemble.vary[{i}]");
+        if !VARY_KEYS.contains(&v.key.as_str()) {
+            return Err(Error::input(
+                file,
+                format!("{key}.key"),
+                format!("\"{}\" cannot vary between realizations", v.key),
+                format!(
+                    "use one of {} (inputs that leave the lines, the steps and the initial state alone)",
+                    VARY_KEYS.join(", ")
+                ),
+            ));
+        }
+        match (&v.uniform, &v.values) {
+            (Some([lo, hi]), None) if lo.is_finite() && hi.is_finite() && lo <= hi => {}
+            (None, Some(list)) if !list.is_empty() && list.iter().all(|x| x.is_finite()) => {}
+            _ => {
+                return Err(Error::input(
+                    file,
+                    key,
+                    "needs exactly one of `uniform = [lo, hi]` (lo <= hi) or a non-empty list `values`",
+                    "e.g. { key = \"waves.hs\", uniform = [5.0, 7.0] } or { key = \"waves.tp\", values = [9.0, 10.0] }",
+                ))
+            }
+        }
+    }
+    let f = &spec.fatigue;
+    positive(
+        file,
+        "fatigue.a_d",
+        f.a_d,
+        "T-N intercept, e.g. 6.0e10 (DNV studless chain)",
+    )?;
+    positive(file, "fatigue.m", f.m, "T-N slope, e.g. 3.0")?;
+    positive(file, "fatigue.range_bin", f.range_bin, "histogram bin in N, e.g. 1e4")?;
+    if let Some(d) = f.nominal_diameter {
+        positive(
+            file,
+            "fatigue.nominal_diameter",
+            d,
+            "nominal chain diameter in m, e.g. 0.0625",
+        )?;
+    }
+    Ok(())
+}
+
 fn line_col(text: &str, offset: usize) -> String {
     let before = &text[..offset.min(text.len())];
     let line = before.matches('\n').count() + 1;
@@ -324,6 +425,7 @@ fn validate(spec: CaseFile, file: &Path) -> Result<Case, Error> {
         "pseudo-time limit in s, e.g. 1000",
     )?;
     let coupled = resolve_coupled(&spec, &env, file)?;
+    validate_ensemble(&spec, file)?;
     if coupled.is_some() && spec.motion.is_some() {
         return Err(Error::input(
             file,

@@ -88,7 +88,10 @@ pub struct GpuBackend {
     kernel: Kernel,
     h: f64,
     substeps: usize,
-    water: Waves,
+    /// One sea shared by all realizations, or one per realization.
+    seas: Vec<Waves>,
+    /// Time the component phases were last reduced to [s] (see `SEA_EPOCH`).
+    epoch: f64,
     realizations: usize,
     /// Reference node positions of one realization [m], global (f64).
     refs: Vec<V3>,
@@ -119,34 +122,37 @@ const FLAGS_INIT: [u32; 4] = [0, u32::MAX, u32::MAX, 0];
 /// faster at 64 realizations and 2.8x at 1024.
 pub const WORKGROUP_KERNEL_BELOW_LINES: usize = 12;
 
-/// Rows of `Globals` (common.wgsl): step, current, seabed, seabed height, wave field (ramp at the
-/// kinematics' time `t_kin`).
-fn globals_rows(sys: &MooringSystem, water: &Waves, h: f64, t0: f64, t_kin: f64) -> [[f64; 4]; 5] {
+/// The component phases on the device are reduced modulo 2 pi at an epoch and advanced by
+/// omega (t - t_epoch) in the shader; a new epoch is taken once t - t_epoch passes this [s], so
+/// that f32 phases stay within about 3e-6 rad (omega (t - t_e) <= 2.5 rad/s x 20 s).
+pub const SEA_EPOCH: f64 = 20.0;
+
+/// Rows of `Globals` (common.wgsl): step, current, seabed, seabed height, wave time (the
+/// kinematics' time `t_kin` from the epoch, and itself).
+fn globals_rows(sys: &MooringSystem, current: V3, h: f64, t0: f64, t_kin: f64, epoch: f64) -> [[f64; 4]; 5] {
     let sb = &sys.seabed;
-    let c = water.current;
-    let (dx, dy) = water.direction;
+    let c = current;
     [
         [h, 1.0 / h, t0, 0.0],
         [c.x, c.y, c.z, 0.0],
         [sb.stiffness, sb.damping, sb.friction, sb.friction_velocity],
         [sb.z, 0.0, 0.0, 0.0],
-        [dx, dy, water.depth, water.ramp_factor(t_kin)],
+        [t_kin - epoch, t_kin, 0.0, 0.0],
     ]
 }
 
-/// Wave components with their phases at `t` reduced modulo 2 pi in f64 (f32 never sees a large
-/// time), at least one record.
-fn component_rows(water: &Waves, t: f64) -> Vec<[f64; 4]> {
+/// Sea records for `wave_components` (kinematics.wgsl, airy_at): per sea a header (direction,
+/// depth, ramp time), then its components with the phases at `epoch` reduced modulo 2 pi in
+/// f64.
+fn sea_rows(seas: &[Waves], epoch: f64) -> impl Iterator<Item = [f64; 4]> + '_ {
     let tau = 2.0 * std::f64::consts::PI;
-    let mut rows: Vec<[f64; 4]> = water
-        .components
-        .iter()
-        .map(|c| [c.amplitude, c.omega, c.k, (c.phase - c.omega * t).rem_euclid(tau)])
-        .collect();
-    if rows.is_empty() {
-        rows.push([0.0; 4]);
-    }
-    rows
+    seas.iter().flat_map(move |w| {
+        std::iter::once([w.direction.0, w.direction.1, w.depth, w.ramp]).chain(
+            w.components
+                .iter()
+                .map(move |c| [c.amplitude, c.omega, c.k, (c.phase - c.omega * epoch).rem_euclid(tau)]),
+        )
+    })
 }
 
 fn entry(binding: u32, b: &wgpu::Buffer) -> wgpu::BindGroupEntry<'_> {
@@ -193,13 +199,31 @@ impl GpuBackend {
         ctx: Arc<GpuContext>,
         sys: MooringSystem,
         state: &BatchState,
-        water: &Waves,
+        seas: &[&Waves],
         h: f64,
         substeps: usize,
         opts: GpuOptions,
     ) -> Result<GpuBackend, Error> {
         let prec = opts.precision;
         ctx.require(prec)?;
+        let realizations = state.realizations;
+        let count = seas.first().map(|w| w.components.len()).unwrap_or(0);
+        if seas.is_empty()
+            || (seas.len() != 1 && seas.len() != realizations)
+            || seas.iter().any(|w| w.components.len() != count)
+        {
+            return Err(Error::Gpu {
+                problem: format!(
+                    "{} seas for {realizations} realizations, with {} to {} components",
+                    seas.len(),
+                    seas.iter().map(|w| w.components.len()).min().unwrap_or(0),
+                    seas.iter().map(|w| w.components.len()).max().unwrap_or(0)
+                ),
+                fix: "give one sea, or one per realization, all with the same number of components".into(),
+            });
+        }
+        let seas: Vec<Waves> = seas.iter().map(|w| (*w).clone()).collect();
+        let water = &seas[0];
         let gpu_err = |problem: String, fix: &str| Error::Gpu {
             problem,
             fix: fix.into(),
@@ -224,7 +248,6 @@ impl GpuBackend {
         let npr = sys.nodes_per_realization();
         let epr = sys.elems_per_realization();
         let n_lines = sys.lines.len();
-        let realizations = state.realizations;
         let v4 = layout::vec4_size(prec);
         let max_nodes = sys.lines.iter().map(|p| p.nodes()).max().unwrap_or(0);
         let wg_bytes = max_nodes as u64 * (3 * v4 + v4 / 2);
@@ -306,12 +329,12 @@ impl GpuBackend {
         let sb = &sys.seabed;
         let globals = buf(
             "globals",
-            &layout::globals_bytes(prec, globals_rows(&sys, water, h, 0.0, 0.0)),
+            &layout::globals_bytes(prec, globals_rows(&sys, water.current, h, 0.0, 0.0, 0.0)),
             u,
         );
         let waves_on = !water.components.is_empty();
         let mut comp_bytes = Vec::new();
-        layout::push_vec4s(prec, component_rows(water, 0.0), &mut comp_bytes);
+        layout::push_vec4s(prec, sea_rows(&seas, 0.0), &mut comp_bytes);
         let components = buf(
             "wave components",
             &comp_bytes,
@@ -396,7 +419,8 @@ impl GpuBackend {
                 elems_total: (nr * epr) as u32,
                 wave_count: if waves_on { water.components.len() as u32 } else { 0 },
                 kin_held: waves_on as u32,
-                _pad: [0; 2],
+                first_realization: first as u32,
+                sea_per_realization: (seas.len() > 1) as u32,
             };
             let counts_buf = buf("counts", bytemuck::bytes_of(&counts), u);
             let mut node_bytes = Vec::with_capacity((nr * npr * 2) * v4 as usize);
@@ -502,7 +526,8 @@ impl GpuBackend {
             kernel,
             h,
             substeps,
-            water: water.clone(),
+            seas,
+            epoch: 0.0,
             realizations,
             refs,
             step_wg,
@@ -543,7 +568,7 @@ impl GpuBackend {
     /// four vec4 records) without allocating.
     fn fill_globals(&mut self, t0: f64, t_kin: f64) {
         self.globals_host.clear();
-        let rows = globals_rows(&self.sys, &self.water, self.h, t0, t_kin);
+        let rows = globals_rows(&self.sys, self.seas[0].current, self.h, t0, t_kin, self.epoch);
         layout::push_vec4s(self.prec, rows, &mut self.globals_host);
     }
 
@@ -560,14 +585,15 @@ impl GpuBackend {
         } else {
             t0
         };
-        self.fill_globals(t0, t_kin);
-        queue.write_buffer(&self.globals, 0, &self.globals_host);
-        let waves_on = !self.water.components.is_empty();
-        if waves_on {
+        let waves_on = !self.seas[0].components.is_empty();
+        if waves_on && !(self.epoch..=self.epoch + SEA_EPOCH).contains(&t_kin) {
+            self.epoch = t_kin;
             self.components_host.clear();
-            layout::push_vec4s(self.prec, component_rows(&self.water, t_kin), &mut self.components_host);
+            layout::push_vec4s(self.prec, sea_rows(&self.seas, self.epoch), &mut self.components_host);
             queue.write_buffer(&self.components, 0, &self.components_host);
         }
+        self.fill_globals(t0, t_kin);
+        queue.write_buffer(&self.globals, 0, &self.globals_host);
         let mut host = 0.0;
         for ch in &self.chunks {
             let th = Instant::now();

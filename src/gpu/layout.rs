@@ -30,7 +30,8 @@ pub struct Counts {
     pub elems_total: u32,
     pub wave_count: u32,
     pub kin_held: u32,
-    pub _pad: [u32; 2],
+    pub first_realization: u32,
+    pub sea_per_realization: u32,
 }
 
 /// `Substep` in step.wgsl (bound at a dynamic offset).

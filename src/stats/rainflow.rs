@@ -83,6 +83,92 @@ pub fn count(x: &[f64]) -> Vec<Cycle> {
     cycles
 }
 
+/// Rainflow counting one sample at a time, for records too long to keep: the same cycles as
+/// [`count`] on the whole series, in the same order. Closed cycles go to the sink as they close;
+/// [`Rainflow::finish`] counts the residue as half cycles.
+#[derive(Clone, Debug, Default)]
+pub struct Rainflow {
+    /// The last final turning point (out\[n-2\] of [`turning_points`]) and the tentative last one.
+    a: Option<f64>,
+    b: Option<f64>,
+    stack: Vec<f64>,
+}
+
+impl Rainflow {
+    /// Adds one sample (non-finite ones are skipped, as in [`turning_points`]).
+    pub fn push(&mut self, v: f64, sink: &mut impl FnMut(Cycle)) {
+        if !v.is_finite() {
+            return;
+        }
+        match (self.a, self.b) {
+            (_, None) => self.b = Some(v),
+            (None, Some(b)) => {
+                if v != b {
+                    self.turning_point(b, sink);
+                    self.a = Some(b);
+                    self.b = Some(v);
+                }
+            }
+            (Some(a), Some(b)) => {
+                if v == b {
+                    return;
+                }
+                if (b - a) * (v - b) > 0.0 {
+                    self.b = Some(v);
+                } else {
+                    self.turning_point(b, sink);
+                    self.a = Some(b);
+                    self.b = Some(v);
+                }
+            }
+        }
+    }
+
+    fn turning_point(&mut self, p: f64, sink: &mut impl FnMut(Cycle)) {
+        let stack = &mut self.stack;
+        stack.push(p);
+        while stack.len() >= 3 {
+            let n = stack.len();
+            let x_range = (stack[n - 1] - stack[n - 2]).abs();
+            let y_range = (stack[n - 2] - stack[n - 3]).abs();
+            if x_range < y_range {
+                break;
+            }
+            if n == 3 {
+                sink(Cycle {
+                    range: y_range,
+                    mean: 0.5 * (stack[0] + stack[1]),
+                    count: 0.5,
+                });
+                stack.remove(0);
+            } else {
+                sink(Cycle {
+                    range: y_range,
+                    mean: 0.5 * (stack[n - 3] + stack[n - 2]),
+                    count: 1.0,
+                });
+                let last = stack[n - 1];
+                stack.truncate(n - 3);
+                stack.push(last);
+            }
+        }
+    }
+
+    /// Ends the record: the last turning point, then the residue as half cycles.
+    pub fn finish(mut self, sink: &mut impl FnMut(Cycle)) {
+        if let Some(b) = self.b.take() {
+            self.turning_point(b, sink);
+        }
+        for w in self.stack.windows(2) {
+            sink(Cycle {
+                range: (w[1] - w[0]).abs(),
+                mean: 0.5 * (w[0] + w[1]),
+                count: 0.5,
+            });
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -124,6 +210,32 @@ mod tests {
             .map(|cy| cy.count)
             .sum();
         assert!((total - 10.0).abs() <= 0.5, "{total}");
+    }
+
+    #[test]
+    fn streaming_counts_the_same_cycles_as_the_whole_record() {
+        // A rough record with plateaus, repeated values and a NaN: the streaming count must give
+        // the very cycles of `count`, in order.
+        let mut s = 12345u64;
+        let mut x: Vec<f64> = (0..5000)
+            .map(|i| {
+                s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                let r = ((s >> 40) % 7) as f64;
+                (i as f64 * 0.05).sin() * 10.0 + r
+            })
+            .collect();
+        x[100] = x[99];
+        x[2000] = f64::NAN;
+        for astm in [vec![-2.0, 1.0, -3.0, 5.0, -1.0, 3.0, -4.0, 4.0, -2.0], x] {
+            let whole = count(&astm);
+            let mut streamed = vec![];
+            let mut rf = Rainflow::default();
+            for &v in &astm {
+                rf.push(v, &mut |c| streamed.push(c));
+            }
+            rf.finish(&mut |c| streamed.push(c));
+            assert_eq!(streamed, whole);
+        }
     }
 
     #[test]

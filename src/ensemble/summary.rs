@@ -1,0 +1,276 @@
+//! Cross-realization statistics of an ensemble, made from its records alone (so a merge of
+//! shards gives what one run gives): `realizations.csv` and the statistics of `ensemble.json`.
+
+use super::record::Record;
+use crate::stats::gumbel::Gumbel;
+use serde_json::{json, Map, Value};
+
+/// Percentile `p` in [0, 1] of sorted data, linear between order statistics (Hyndman-Fan type 7,
+/// the default of numpy and R).
+pub fn percentile(sorted: &[f64], p: f64) -> f64 {
+    let n = sorted.len();
+    if n == 1 {
+        return sorted[0];
+    }
+    let h = (n - 1) as f64 * p;
+    let i = (h.floor() as usize).min(n - 2);
+    sorted[i] + (h - i as f64) * (sorted[i + 1] - sorted[i])
+}
+
+/// Reduced Gumbel variate of non-exceedance probability p: y = -ln(-ln p).
+fn reduced(p: f64) -> f64 {
+    -(-p.ln()).ln()
+}
+
+/// Standard normal 97.5 % point.
+const Z95: f64 = 1.959_963_984_540_054;
+
+/// Gumbel fits of maxima `x` with their most probable maximum (the mode), the 90 % and 99 %
+/// non-exceedance values, and 95 % confidence intervals from the sample size:
+/// - maximum likelihood: the asymptotic covariance of (mu, beta), beta^2 / n [[1.1087, 0.2570],
+///   [0.2570, 0.6079]] (Kotz and Nadarajah, Extreme Value Distributions, 2000, sec. 2.6), by the
+///   delta method for x_p = mu + y_p beta;
+/// - moments: var(x_p) = s^2 / n (1 + 1.1396 K + 1.1000 K^2), K = (x_p - mean) / s (Kite,
+///   Frequency and Risk Analyses in Hydrology, 1977; the classic Gumbel frequency-factor result).
+pub fn gumbel_fits(x: &[f64]) -> Value {
+    let n = x.len();
+    if n < 2 {
+        return json!({"note": "fewer than 2 maxima: no fit"});
+    }
+    let nf = n as f64;
+    let mean = x.iter().sum::<f64>() / nf;
+    let s = (x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (nf - 1.0)).sqrt();
+    if s <= 0.0 {
+        return json!({"note": "all maxima equal: no fit"});
+    }
+    let ci = |v: f64, se: f64| json!([v - Z95 * se, v + Z95 * se]);
+    let mm = Gumbel::moments(x);
+    let mut mom = Map::new();
+    mom.insert("mu".into(), json!(mm.mu));
+    mom.insert("beta".into(), json!(mm.beta));
+    mom.insert("most_probable_maximum".into(), json!(mm.mu));
+    let mut mom_ci = Map::new();
+    for (name, p) in [("most_probable_maximum", (-1.0f64).exp()), ("p90", 0.9), ("p99", 0.99)] {
+        let xp = mm.quantile(p);
+        let k = (xp - mean) / s;
+        let se = (s * s / nf * (1.0 + 1.1396 * k + 1.1 * k * k)).sqrt();
+        if name != "most_probable_maximum" {
+            mom.insert(name.into(), json!(xp));
+        }
+        mom_ci.insert(name.into(), ci(xp, se));
+    }
+    mom.insert("ci95".into(), Value::Object(mom_ci));
+    let ml = Gumbel::max_likelihood(x);
+    let (se_mu, se_beta) = ml.ml_standard_errors(n);
+    let mut mle = Map::new();
+    mle.insert("mu".into(), json!(ml.mu));
+    mle.insert("beta".into(), json!(ml.beta));
+    mle.insert("most_probable_maximum".into(), json!(ml.mu));
+    mle.insert("p90".into(), json!(ml.quantile(0.9)));
+    mle.insert("p99".into(), json!(ml.quantile(0.99)));
+    let mut ml_ci = Map::new();
+    ml_ci.insert("mu".into(), ci(ml.mu, se_mu));
+    ml_ci.insert("beta".into(), ci(ml.beta, se_beta));
+    ml_ci.insert("most_probable_maximum".into(), ci(ml.mu, se_mu));
+    for (name, p) in [("p90", 0.9), ("p99", 0.99)] {
+        let y = reduced(p);
+        let var = ml.beta * ml.beta / nf * (1.1087 + 2.0 * 0.2570 * y + 0.6079 * y * y);
+        ml_ci.insert(name.into(), ci(ml.quantile(p), var.sqrt()));
+    }
+    mle.insert("ci95".into(), Value::Object(ml_ci));
+    json!({"moments": mom, "max_likelihood": mle})
+}
+
+fn moments(x: &[f64]) -> (f64, f64) {
+    let n = x.len() as f64;
+    let mean = x.iter().sum::<f64>() / n;
+    let var = if x.len() > 1 {
+        x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0)
+    } else {
+        0.0
+    };
+    (mean, var.sqrt())
+}
+
+/// Statistics across the completed records (sorted by realization): the maxima of every channel
+/// with their Gumbel fits, the fatigue damage, the wave heights, and the failures.
+pub fn statistics(records: &[Record], window: f64, hs_target: Option<f64>) -> Value {
+    let done: Vec<&Record> = records.iter().filter(|r| r.completed()).collect();
+    let failures: Vec<Value> = records
+        .iter()
+        .filter(|r| !r.completed())
+        .map(|r| json!({"realization": r.realization, "seed": r.seed, "reason": r.reason}))
+        .collect();
+    let mut maxima = Map::new();
+    if let Some(first) = done.first() {
+        for (c, ch) in first.channels.iter().enumerate() {
+            let mut x: Vec<f64> = done
+                .iter()
+                .filter_map(|r| r.channels.get(c))
+                .flat_map(|cr| cr.window_maxima.iter().copied())
+                .collect();
+            if x.is_empty() {
+                continue;
+            }
+            let (mean, std) = moments(&x);
+            let fits = gumbel_fits(&x);
+            x.sort_by(f64::total_cmp);
+            maxima.insert(
+                ch.name.clone(),
+                json!({
+                    "samples": x.len(),
+                    "mean": mean,
+                    "std": std,
+                    "min": x[0],
+                    "max": x[x.len() - 1],
+                    "p50": percentile(&x, 0.5),
+                    "p90": percentile(&x, 0.9),
+                    "p99": percentile(&x, 0.99),
+                    "gumbel": fits,
+                }),
+            );
+        }
+    }
+    let mut fatigue = Map::new();
+    if let Some(first) = done.first() {
+        for (i, f) in first.fatigue.iter().enumerate() {
+            let d: Vec<f64> = done
+                .iter()
+                .filter_map(|r| r.fatigue.get(i))
+                .map(|f| f.damage_per_hour)
+                .collect();
+            let (mean, std) = moments(&d);
+            let total_hours: f64 = done.iter().map(|r| r.record_seconds / 3600.0).sum();
+            fatigue.insert(
+                f.channel.clone(),
+                json!({
+                    "mean_damage_per_hour": mean,
+                    "std_damage_per_hour": std,
+                    "max_damage_per_hour": d.iter().cloned().fold(f64::NEG_INFINITY, f64::max),
+                    "mean_damage_per_year": mean * 8766.0,
+                    "record_hours": total_hours,
+                }),
+            );
+        }
+    }
+    let hs: Vec<f64> = done.iter().filter_map(|r| r.hs).collect();
+    let hs_json = if hs.is_empty() {
+        Value::Null
+    } else {
+        let (mean, std) = moments(&hs);
+        json!({"target": hs_target, "mean": mean, "std": std, "realizations": hs.len()})
+    };
+    json!({
+        "realizations": {
+            "first": records.first().map(|r| r.realization),
+            "last": records.last().map(|r| r.realization),
+            "count": records.len(),
+            "completed": done.len(),
+            "failed": failures.len(),
+            "failures": failures,
+        },
+        "window_seconds": window,
+        "hs": hs_json,
+        "maxima": maxima,
+        "fatigue": fatigue,
+    })
+}
+
+/// `realizations.csv`: one row per record, sorted by realization.
+pub fn realizations_csv(records: &[Record], vary_keys: &[String]) -> String {
+    use std::fmt::Write as _;
+    let mut out = String::new();
+    let first = records.iter().find(|r| r.completed());
+    let _ = write!(out, "realization,seed,status");
+    for k in vary_keys {
+        let _ = write!(out, ",{k}");
+    }
+    let _ = write!(out, ",Hs");
+    let chans: Vec<String> = first
+        .map(|r| r.channels.iter().map(|c| c.name.clone()).collect())
+        .unwrap_or_default();
+    let fats: Vec<String> = first
+        .map(|r| r.fatigue.iter().map(|f| f.channel.clone()).collect())
+        .unwrap_or_default();
+    for c in &chans {
+        let _ = write!(out, ",{c}_max,{c}_min,{c}_mean,{c}_std");
+    }
+    for f in &fats {
+        let _ = write!(out, ",{f}_damage,{f}_damage_per_hour");
+    }
+    out.push_str(",reason\n");
+    for r in records {
+        let _ = write!(out, "{},{},{}", r.realization, r.seed, r.status);
+        for k in vary_keys {
+            match r.inputs.iter().find(|i| &i.key == k) {
+                Some(i) => write!(out, ",{}", i.value),
+                None => write!(out, ","),
+            }
+            .ok();
+        }
+        match r.hs {
+            Some(h) => write!(out, ",{h}"),
+            None => write!(out, ","),
+        }
+        .ok();
+        if r.completed() {
+            for c in &r.channels {
+                let _ = write!(out, ",{},{},{},{}", c.max, c.min, c.mean, c.std);
+            }
+            for f in &r.fatigue {
+                let _ = write!(out, ",{},{}", f.damage, f.damage_per_hour);
+            }
+        } else {
+            for _ in 0..(4 * chans.len() + 2 * fats.len()) {
+                out.push(',');
+            }
+        }
+        let reason = r.reason.as_deref().unwrap_or("").replace(['\n', '"'], " ");
+        if reason.is_empty() {
+            out.push_str(",\n");
+        } else {
+            let _ = writeln!(out, ",\"{reason}\"");
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn percentiles_follow_type_7() {
+        // numpy.percentile([1, 2, 3, 4], [50, 90]) = [2.5, 3.7].
+        let x = [1.0, 2.0, 3.0, 4.0];
+        assert!((percentile(&x, 0.5) - 2.5).abs() < 1e-12);
+        assert!((percentile(&x, 0.9) - 3.7).abs() < 1e-12);
+        assert_eq!(percentile(&x, 1.0), 4.0);
+    }
+
+    #[test]
+    fn ml_confidence_interval_covers_the_true_quantile_about_95_percent_of_the_time() {
+        // 400 samples of 50 maxima from Gumbel(1000, 50): the 95 % interval of the ML p90 must
+        // hold the true p90 in 95 % +- 3.3 % of them (3 binomial standard deviations at n = 400:
+        // 3 sqrt(0.95 0.05 / 400) = 3.3 %; the asymptotic interval is a little narrow at n = 50).
+        let (mu, beta) = (1000.0, 50.0);
+        let truth = mu + beta * reduced(0.9);
+        let mut s = 7u64;
+        let mut hits = 0;
+        for _ in 0..400 {
+            let x: Vec<f64> = (0..50)
+                .map(|_| {
+                    s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                    let u = ((s >> 11) as f64 / (1u64 << 53) as f64).max(1e-300);
+                    mu - beta * (-u.ln()).ln()
+                })
+                .collect();
+            let f = gumbel_fits(&x);
+            let ci = &f["max_likelihood"]["ci95"]["p90"];
+            let (lo, hi) = (ci[0].as_f64().unwrap(), ci[1].as_f64().unwrap());
+            hits += (lo <= truth && truth <= hi) as usize;
+        }
+        let rate = hits as f64 / 400.0;
+        assert!((rate - 0.95).abs() < 0.033, "coverage {rate}");
+    }
+}
