@@ -383,6 +383,23 @@ impl Sink {
     }
 }
 
+/// The error with the batch-local realization index replaced by the ensemble's.
+fn relabel(e: Error, index: usize) -> Error {
+    match e {
+        Error::NonFinite { line, node, time, .. } => Error::NonFinite {
+            realization: index,
+            line,
+            node,
+            time,
+        },
+        Error::PlatformNonFinite { time, .. } => Error::PlatformNonFinite {
+            realization: index,
+            time,
+        },
+        e => e,
+    }
+}
+
 fn finish_record(sink: Sink, m: &Member, simulated: f64, reason: Option<String>, backend: &str) -> Record {
     let mut r = sink.acc.finish(m.index, m.seed, m.inputs.clone(), simulated, reason);
     r.backend = backend.to_string();
@@ -414,7 +431,7 @@ fn run_cpu(
     let mut reported = 0;
     for n in 0..n_steps {
         if let Err(e) = batch.step() {
-            reason = Some(e.to_string());
+            reason = Some(relabel(e, m.index).to_string());
             break;
         }
         if (n + 1) % case.output_every == 0 {
@@ -486,7 +503,7 @@ fn run_gpu_batch(
                     Error::NonFinite { realization, .. } | Error::PlatformNonFinite { realization, .. } => *realization,
                     _ => return Err(e),
                 };
-                failed = Some((r, e.to_string()));
+                failed = Some((r, relabel(e, live[r].index).to_string()));
                 break;
             }
             if (n + 1) % case.output_every == 0 {

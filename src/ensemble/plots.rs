@@ -241,7 +241,7 @@ fn rainflow_histogram(ch: &str, records: &[Record], bin: f64, out: &Path) -> Res
     root.fill(&WHITE).map_err(|e| plot_err(out, e))?;
     let mut chart = ChartBuilder::on(&root)
         .caption(
-            format!("Rainflow ranges of {ch}: {:.1} h of record", hours),
+            format!("Rainflow ranges of {ch}: {:.2} h of record", hours),
             ("sans-serif", 20),
         )
         .margin(14)

@@ -1,0 +1,310 @@
+//! Monte Carlo ensembles (`vfmoor ensemble`, `vfmoor merge`): a realization is the same alone or
+//! in an ensemble, shards merge into one run's outputs, a killed run resumes to the same result,
+//! a failed realization is recorded while the others finish, and the seas reproduce their Hs.
+
+mod common;
+
+use common::{gpu, root};
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+use vfmoor::case::spec::BackendChoice;
+use vfmoor::ensemble::record::{Accumulator, Record};
+use vfmoor::ensemble::{merge, read_records, run, Ensemble, EnsembleOptions};
+use vfmoor::gpu::Precision;
+use vfmoor::stats::fatigue::TnCurve;
+
+fn lc3() -> PathBuf {
+    root().join("cases/oc3_lc3.toml")
+}
+
+/// LC3 shortened: 70 s, statistics from 30 s (after the 20 s ramp), extreme windows of 20 s.
+fn short_sets() -> Vec<String> {
+    ["simulation.duration=70", "ensemble.stats_from=30", "ensemble.window=20"]
+        .iter()
+        .map(|s| s.to_string())
+        .collect()
+}
+
+fn opts(dir: &Path, first: usize, count: usize) -> EnsembleOptions {
+    EnsembleOptions {
+        out_dir: dir.to_path_buf(),
+        first,
+        count,
+        backend: Some(BackendChoice::Cpu),
+        precision: None,
+        keep_series: vec![],
+        resume: false,
+        progress: false,
+        batch: None,
+    }
+}
+
+/// ensemble.json without what differs between runs of the same ensemble (wall time, backend
+/// threads, shard list).
+fn stats_of(doc: &Value) -> Value {
+    let mut d = doc.clone();
+    d.as_object_mut().unwrap().remove("run");
+    d
+}
+
+fn read(path: &Path) -> String {
+    std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+#[test]
+fn a_realization_in_an_ensemble_equals_the_same_realization_run_alone() {
+    // CPU: identical. Realization 2 of a 3-realization ensemble against `vfmoor run` with the
+    // seed realizations.csv gives it, statistics over the same window.
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("ens");
+    let sets = short_sets();
+    run(&lc3(), &sets, &opts(&dir, 0, 3)).unwrap();
+    let rec = read_records(&dir)
+        .unwrap()
+        .into_iter()
+        .find(|r| r.realization == 2)
+        .unwrap();
+    let mut alone_sets = sets.clone();
+    alone_sets.push(format!("waves.seed={}", rec.seed));
+    let case = vfmoor::case::Case::load(&lc3(), &alone_sets).unwrap();
+    let mut o = vfmoor::run::RunOptions::new(tmp.path().join("alone"), 30.0);
+    o.backend = Some(BackendChoice::Cpu);
+    let rep = vfmoor::run::run(&case, &o).unwrap();
+    let steady = &rep.summary["steady"];
+    for c in &rec.channels {
+        for (k, v) in [("max", c.max), ("min", c.min), ("mean", c.mean), ("std", c.std)] {
+            assert_eq!(steady[&c.name][k].as_f64().unwrap(), v, "{} {k}", c.name);
+        }
+    }
+    // And the seed is the documented one: SplitMix64 of the case seed (1), output 2, >> 1.
+    assert_eq!(rec.seed, vfmoor::ensemble::realization_seed(1, 2));
+}
+
+#[test]
+fn the_gpu_batch_gives_each_realization_its_cpu_statistics() {
+    // One batch of 3 realizations, each with its own sea, on the GPU against the CPU alone:
+    // f64 within 1e-8 of each channel's largest magnitude, f32 within 0.5 % of the static
+    // fairlead tension (911 kN) on the tensions (the tolerances).
+    let Some(ctx) = gpu() else { return };
+    let tmp = tempfile::tempdir().unwrap();
+    let sets = short_sets();
+    let cpu_dir = tmp.path().join("cpu");
+    run(&lc3(), &sets, &opts(&cpu_dir, 0, 3)).unwrap();
+    let cpu = read_records(&cpu_dir).unwrap();
+    let mut precisions = vec![Precision::F32];
+    if ctx.adapter.shader_f64 {
+        precisions.push(Precision::F64);
+    }
+    for prec in precisions {
+        let dir = tmp.path().join(format!("gpu_{prec}"));
+        let mut o = opts(&dir, 0, 3);
+        o.backend = Some(BackendChoice::Gpu);
+        o.precision = Some(prec);
+        run(&lc3(), &sets, &o).unwrap();
+        let g = read_records(&dir).unwrap();
+        assert_eq!(g.len(), 3);
+        let mut worst: f64 = 0.0;
+        for (a, b) in g.iter().zip(&cpu) {
+            assert_eq!((a.realization, a.seed), (b.realization, b.seed));
+            for (ca, cb) in a.channels.iter().zip(&b.channels) {
+                let scale = cb.max.abs().max(cb.min.abs());
+                for (x, y) in [(ca.max, cb.max), (ca.min, cb.min), (ca.mean, cb.mean), (ca.std, cb.std)] {
+                    let err = (x - y).abs();
+                    match prec {
+                        Precision::F64 => {
+                            if scale > 0.0 {
+                                worst = worst.max(err / scale);
+                                assert!(err <= 1e-8 * scale, "{} f64: {x} vs {y}", ca.name);
+                            }
+                        }
+                        Precision::F32 => {
+                            if ca.name.contains("Ten") {
+                                worst = worst.max(err);
+                                assert!(err <= 0.005 * 911.5e3, "{} f32: {x} vs {y}", ca.name);
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        println!(
+            "gpu {prec} batch of 3 against the cpu: worst {worst:.3e} ({})",
+            if prec == Precision::F64 {
+                "relative"
+            } else {
+                "N on tensions"
+            }
+        );
+    }
+}
+
+#[test]
+fn shards_merge_into_the_single_run_and_a_killed_run_resumes_to_it() {
+    let tmp = tempfile::tempdir().unwrap();
+    let sets = short_sets();
+    let single = tmp.path().join("single");
+    let mut o = opts(&single, 0, 5);
+    o.keep_series = vec![1];
+    let doc = run(&lc3(), &sets, &o).unwrap();
+    assert_eq!(doc["realizations"]["completed"], 5);
+    // 2 whole 20 s windows in the 40 s record of each realization.
+    assert_eq!(doc["maxima"]["FairTen1"]["samples"], 10);
+    assert_eq!(doc["window_seconds"], 20.0);
+    for p in [
+        "plots/tension_series.png",
+        "plots/maxima_histogram.png",
+        "plots/gumbel_probability.png",
+        "plots/rainflow_histogram.png",
+        "series/r000001/timeseries.csv",
+    ] {
+        assert!(single.join(p).exists(), "{p}");
+    }
+
+    // Shards 0..2 and 2..5, merged.
+    let (a, b, merged) = (tmp.path().join("a"), tmp.path().join("b"), tmp.path().join("merged"));
+    let mut oa = opts(&a, 0, 2);
+    oa.keep_series = vec![1];
+    run(&lc3(), &sets, &oa).unwrap();
+    run(&lc3(), &sets, &opts(&b, 2, 3)).unwrap();
+    let m = merge(&[b.clone(), a.clone()], &merged).unwrap();
+    assert_eq!(
+        read(&merged.join("realizations.csv")),
+        read(&single.join("realizations.csv"))
+    );
+    assert_eq!(stats_of(&m), stats_of(&doc));
+    // Overlapping shards are refused, naming the realization.
+    let err = merge(&[a.clone(), a.clone()], &tmp.path().join("bad"))
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("realization 0") && err.contains("disjoint"), "{err}");
+
+    // Killed: the binary is stopped once its first realization is on disk, then resumed.
+    let killed = tmp.path().join("killed");
+    let mut cmd = std::process::Command::new(env!("CARGO_BIN_EXE_vfmoor"));
+    cmd.args([
+        "ensemble",
+        lc3().to_str().unwrap(),
+        "--realizations",
+        "5",
+        "--backend",
+        "cpu",
+        "--quiet",
+        "--keep-series",
+        "1",
+        "--out",
+    ])
+    .arg(&killed);
+    for s in &sets {
+        cmd.args(["--set", s]);
+    }
+    let mut child = cmd.stdout(std::process::Stdio::null()).spawn().unwrap();
+    let t0 = std::time::Instant::now();
+    loop {
+        let n = read_records(&killed).map(|r| r.len()).unwrap_or(0);
+        if n >= 1 || t0.elapsed().as_secs() > 120 {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    child.kill().unwrap();
+    child.wait().unwrap();
+    let before = read_records(&killed).unwrap().len();
+    assert!(
+        (1..5).contains(&before),
+        "{before} realizations were on disk when it was killed"
+    );
+    assert!(!killed.join("ensemble.json").exists(), "no summary from a killed run");
+    // Without --resume the folder is refused; with it, the rest is run.
+    let err = run(&lc3(), &sets, &opts(&killed, 0, 5)).unwrap_err().to_string();
+    assert!(err.contains("--resume"), "{err}");
+    let mut or = opts(&killed, 0, 5);
+    or.resume = true;
+    or.keep_series = vec![1];
+    let r = run(&lc3(), &sets, &or).unwrap();
+    assert_eq!(r["run"]["realizations_resumed"], before as u64);
+    assert_eq!(
+        read(&killed.join("realizations.csv")),
+        read(&single.join("realizations.csv"))
+    );
+    assert_eq!(stats_of(&r), stats_of(&doc));
+    // A resume with another ensemble's inputs is refused, naming what differs.
+    let mut other = sets.clone();
+    other.push("ensemble.window=40".into());
+    let err = run(&lc3(), &other, &or).unwrap_err().to_string();
+    assert!(err.contains("differs") && err.contains("sets"), "{err}");
+}
+
+#[test]
+fn a_failed_realization_is_recorded_and_the_others_finish() {
+    // Realizations draw Hs from [6, 3000] m: the 3000 m seas blow up; the ensemble names them
+    // failed with the reason (the ensemble's realization index) and the rest complete.
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("ens");
+    let mut sets = short_sets();
+    sets[0] = "simulation.duration=40".into();
+    sets[2] = "ensemble.window=10".into();
+    sets.push("ensemble.vary=[{key=\"waves.hs\", values=[6.0, 3000.0]}]".into());
+    let doc = run(&lc3(), &sets, &opts(&dir, 0, 4)).unwrap();
+    let recs = read_records(&dir).unwrap();
+    let failed: Vec<&Record> = recs.iter().filter(|r| !r.completed()).collect();
+    assert!(!failed.is_empty() && failed.len() < 4, "{} failed", failed.len());
+    for f in &failed {
+        assert_eq!(f.inputs[0].value, 3000.0);
+        let why = f.reason.as_deref().unwrap();
+        assert!(
+            why.contains("non-finite") && why.contains(&format!("realization {}", f.realization)),
+            "{why}"
+        );
+    }
+    assert_eq!(doc["realizations"]["failed"], failed.len() as u64);
+    assert_eq!(doc["realizations"]["completed"], (4 - failed.len()) as u64);
+    assert!(recs.iter().filter(|r| r.completed()).all(|r| r.inputs[0].value == 6.0));
+}
+
+#[test]
+fn three_hour_jonswap_realizations_average_the_target_hs() {
+    // The seas of 12 realizations of LC3 (Hs 6 m), 3 hours each after the ramp: the mean of the
+    // per-realization Hs = 4 sqrt(m0) of WaveElev (the ensemble's definition, through its
+    // accumulator) within 1 % of 6 m (the tolerance). Each record's m0 differs from the
+    // spectrum's only by the beating of its 200 components, whose spacing (0.012 rad/s) is
+    // short against 3 hours.
+    let sets = vec![
+        "simulation.duration=10820".to_string(),
+        "ensemble.stats_from=20".to_string(),
+    ];
+    let ens = Ensemble::load(&lc3(), &sets).unwrap();
+    let names = vec!["WaveElev".to_string()];
+    let mut hs = vec![];
+    for i in 0..12 {
+        let m = ens.member(i).unwrap();
+        let w = &m.case.coupled.as_ref().unwrap().waves;
+        let mut acc = Accumulator::new(&names, 20.0, 10800.0, TnCurve::studless_chain(0.0625), 1e4);
+        for k in 0..=(10820 * 2) {
+            let t = k as f64 * 0.5;
+            acc.push(t, &[w.elevation(0.0, 0.0, t)]);
+        }
+        hs.push(acc.finish(i, m.seed, vec![], 10820.0, None).hs.unwrap());
+    }
+    let mean = hs.iter().sum::<f64>() / hs.len() as f64;
+    println!("per-realization Hs: {hs:.3?}; mean {mean:.4} m");
+    assert!((mean - 6.0).abs() < 0.01 * 6.0, "mean Hs {mean}");
+    // Different realizations are different seas.
+    assert!(hs.windows(2).all(|p| p[0] != p[1]));
+}
+
+#[test]
+fn vary_takes_only_keys_that_leave_the_batch_alone() {
+    let text = read(&lc3()) + "\n[[ensemble.vary]]\nkey = \"lines.0.length\"\nuniform = [900.0, 905.0]\n";
+    let err = vfmoor::case::Case::from_str(&text, Path::new("x.toml"), &[])
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.contains("ensemble.vary[0].key") && err.contains("waves.hs"),
+        "{err}"
+    );
+    let text = read(&lc3()) + "\n[[ensemble.vary]]\nkey = \"waves.tp\"\nuniform = [12.0, 9.0]\n";
+    let err = vfmoor::case::Case::from_str(&text, Path::new("x.toml"), &[])
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("ensemble.vary[0]") && err.contains("lo <= hi"), "{err}");
+}
