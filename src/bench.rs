@@ -246,3 +246,103 @@ pub fn table(rows: &[BenchRow]) -> String {
     }
     s
 }
+
+/// One measured ensemble size (`vfmoor bench --ensemble`).
+#[derive(Clone, Debug, Serialize)]
+pub struct EnsembleBenchRow {
+    pub backend: String,
+    pub precision: String,
+    pub realizations: usize,
+    pub simulated_seconds_each: f64,
+    pub wall_seconds: f64,
+    /// Simulated seconds summed over the ensemble per wall second (the ensemble's time loop).
+    pub realization_seconds_per_wall_second: f64,
+    /// Over the CPU row of the same size in this run.
+    pub gpu_over_cpu: Option<f64>,
+}
+
+/// Runs the coupled case as an ensemble of each size on each backend (and GPU precision), side
+/// by side, through `vfmoor ensemble` itself (outputs into a scratch folder, removed after),
+/// `duration` simulated seconds per realization.
+pub fn ensemble_sweep(
+    case: &std::path::Path,
+    sets: &[String],
+    backends: &[BackendChoice],
+    precisions: &[Precision],
+    sizes: &[usize],
+    duration: f64,
+) -> Result<Vec<EnsembleBenchRow>, Error> {
+    let mut sets = sets.to_vec();
+    sets.push(format!("simulation.duration={duration:?}"));
+    sets.push("ensemble.stats_from=0".into());
+    let scratch = std::env::temp_dir().join(format!("vfmoor-bench-{}", std::process::id()));
+    let mut rows: Vec<EnsembleBenchRow> = vec![];
+    for &n in sizes {
+        for &b in backends {
+            let precs: Vec<Option<Precision>> = if b == BackendChoice::Cpu {
+                vec![None]
+            } else {
+                precisions.iter().map(|p| Some(*p)).collect()
+            };
+            for p in precs {
+                let _ = std::fs::remove_dir_all(&scratch);
+                let opts = crate::ensemble::EnsembleOptions {
+                    out_dir: scratch.clone(),
+                    first: 0,
+                    count: n,
+                    backend: Some(b),
+                    precision: p,
+                    keep_series: vec![],
+                    resume: false,
+                    progress: false,
+                    batch: None,
+                };
+                let doc = crate::ensemble::run(case, &sets, &opts);
+                let _ = std::fs::remove_dir_all(&scratch);
+                let doc = doc?;
+                let run = &doc["run"];
+                rows.push(EnsembleBenchRow {
+                    backend: run["backend"].as_str().unwrap_or("").to_string(),
+                    precision: run["precision"].as_str().unwrap_or("").to_string(),
+                    realizations: n,
+                    simulated_seconds_each: duration,
+                    wall_seconds: run["wall_seconds"].as_f64().unwrap_or(f64::NAN),
+                    realization_seconds_per_wall_second: run["realization_seconds_per_wall_second"]
+                        .as_f64()
+                        .unwrap_or(f64::NAN),
+                    gpu_over_cpu: None,
+                });
+            }
+        }
+    }
+    for i in 0..rows.len() {
+        if rows[i].backend.starts_with("gpu") {
+            let cpu = rows
+                .iter()
+                .find(|r| r.realizations == rows[i].realizations && r.backend.starts_with("cpu"))
+                .map(|r| r.realization_seconds_per_wall_second);
+            rows[i].gpu_over_cpu = cpu.map(|c| rows[i].realization_seconds_per_wall_second / c);
+        }
+    }
+    Ok(rows)
+}
+
+/// The ensemble bench as a table.
+pub fn ensemble_table(rows: &[EnsembleBenchRow]) -> String {
+    let mut s = format!(
+        "{:<34} {:>9} {:>12} {:>10} {:>22} {:>9}\n",
+        "backend", "precision", "realizations", "wall [s]", "realization-s per s", "gpu/cpu"
+    );
+    for r in rows {
+        s += &format!(
+            "{:<34} {:>9} {:>12} {:>10.2} {:>22.1} {:>9}\n",
+            r.backend,
+            r.precision,
+            r.realizations,
+            r.wall_seconds,
+            r.realization_seconds_per_wall_second,
+            r.gpu_over_cpu.map(|x| format!("{x:.2}")).unwrap_or_default()
+        );
+    }
+    s
+}

@@ -166,6 +166,11 @@ enum Cmd {
         /// Print JSON rows instead of a table.
         #[arg(long)]
         json: bool,
+        /// Measure coupled ensembles instead (default case cases/oc3_lc3.toml): realization-seconds
+        /// per wall second for each --realizations size on each --backend, `--duration` simulated
+        /// seconds per realization.
+        #[arg(long)]
+        ensemble: bool,
         #[arg(long = "set", value_name = "KEY=VALUE")]
         sets: Vec<String>,
     },
@@ -369,8 +374,27 @@ fn real_main() -> Result<()> {
             repeat,
             kernel,
             json,
+            ensemble,
             sets,
         } => {
+            if ensemble {
+                let case = if case == std::path::Path::new("cases/oc3_mooring.toml") {
+                    PathBuf::from("cases/oc3_lc3.toml")
+                } else {
+                    case
+                };
+                let rows = vfmoor::bench::ensemble_sweep(&case, &sets, &backend, &precision, &realizations, duration)?;
+                if json {
+                    println!("{}", serde_json::to_string_pretty(&rows)?);
+                } else {
+                    println!(
+                        "{}: coupled ensembles, {duration} s simulated per realization",
+                        case.display()
+                    );
+                    print!("{}", vfmoor::bench::ensemble_table(&rows));
+                }
+                return Ok(());
+            }
             let c = Case::load(&case, &sets)?;
             let threads = if threads.is_empty() {
                 let all = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1);
