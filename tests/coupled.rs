@@ -249,18 +249,38 @@ fn lc2_wind_alone_settles_at_the_static_equilibrium() {
 }
 
 #[test]
-fn lc2_mean_pitch_is_the_static_equilibrium_under_the_mean_thrust() {
-    // With the LC2 wave the mean pitch stays within 3 %. The mean surge does not: the quadratic
-    // Morison drag on the relative velocity adds a mean wave drift (0.23 m in LC1 without wind,
-    // 0.85 m with it), 6 % of the offset; it is reported, not asserted.
+fn lc2_mean_offset_is_the_static_equilibrium_under_the_mean_thrust() {
+    // The issue: with the LC2 wave, mean surge and pitch within 3 % of the static equilibrium
+    // under the run's mean thrust. The strips see the waves at rest (the default,
+    // `platform.wave_kinematics = "undisplaced"`), so first-order waves give no mean load.
     let c = case("oc3_lc2.toml", &["simulation.duration=1500"]);
     let (surge, pitch, s_eq, p_eq) = mean_and_static(&c);
     println!(
-        "LC2 surge: wave drift {:.3} m ({:.1} %)",
-        surge - s_eq,
-        100.0 * (surge - s_eq) / s_eq
+        "LC2, undisplaced: surge {:+.1} %, pitch {:+.1} %",
+        100.0 * (surge - s_eq) / s_eq,
+        100.0 * (pitch - p_eq) / p_eq
     );
+    assert!((surge - s_eq).abs() < 0.03 * s_eq.abs());
     assert!((pitch - p_eq).abs() < 0.03 * p_eq.abs());
+}
+
+#[test]
+fn lc2_displaced_wave_kinematics_add_a_mean_drift() {
+    // Kinematics at the displaced strips keep the displacement times the kinematics' gradient, a
+    // second-order load with a mean (README, "Wave kinematics at the strips"): the surge moves
+    // downwave beyond the issue's 3 %. This is why they are not the default.
+    let c = case(
+        "oc3_lc2.toml",
+        &["simulation.duration=1500", "platform.wave_kinematics=\"displaced\""],
+    );
+    let (surge, pitch, s_eq, p_eq) = mean_and_static(&c);
+    println!(
+        "LC2, displaced: surge {:+.1} %, pitch {:+.1} %",
+        100.0 * (surge - s_eq) / s_eq,
+        100.0 * (pitch - p_eq) / p_eq
+    );
+    assert!(surge - s_eq > 0.03 * s_eq);
+    assert!(pitch > p_eq);
 }
 
 /// Complex numbers for the frequency-domain solution (a + i b).
@@ -291,6 +311,14 @@ impl C {
 
 #[test]
 fn lc1_response_matches_a_frequency_domain_solution() {
+    // Both strip kinematics: the undisplaced ones are this model's (it takes the wave at the
+    // strips' rest positions); the displaced ones differ from it at second order only.
+    for kin in ["undisplaced", "displaced"] {
+        lc1_against_the_frequency_domain(kin);
+    }
+}
+
+fn lc1_against_the_frequency_domain(kin: &str) {
     // LC1: regular wave H = 6 m, T = 10 s, no wind. Steady amplitudes of surge and pitch from the
     // time domain against the linearised surge-pitch model solved here in the frequency domain:
     // [-w^2 (M + A) + i w (B + B_drag) + K] X = F, with
@@ -301,7 +329,7 @@ fn lc1_response_matches_a_frequency_domain_solution() {
     // - K the buoyancy C55, the weight's pitch restoring -m g z_c and MoorPy's mooring stiffness
     //   (tests/data/moorpy_static.json: K11, K15, K55),
     // - F the Morison inertia rho (1 + Ca) A a_w plus the linearised drag excitation on u_w.
-    let c = case("oc3_lc1.toml", &[]);
+    let c = case("oc3_lc1.toml", &[&format!("platform.wave_kinematics=\"{kin}\"")]);
     let (h, rows) = series(&c);
     let (surge_td, pitch_td) = (
         amplitude(&h, &rows, "PtfmSurge", 300.0),
@@ -403,10 +431,10 @@ fn lc1_response_matches_a_frequency_domain_solution() {
     }
     let (surge_fd, pitch_fd) = (x[0].abs(), x[1].abs());
     println!(
-        "LC1: surge {surge_td:.4} m (time domain) vs {surge_fd:.4} m (frequency domain); pitch {:.4} vs {:.4} deg",
+        "LC1, {kin}: surge {surge_td:.4} m (time domain) vs {surge_fd:.4} m (frequency domain); pitch {:.4} vs {:.4} deg",
         pitch_td.to_degrees(),
         pitch_fd.to_degrees()
     );
-    assert!((surge_td - surge_fd).abs() < 0.05 * surge_fd);
-    assert!((pitch_td - pitch_fd).abs() < 0.05 * pitch_fd);
+    assert!((surge_td - surge_fd).abs() < 0.05 * surge_fd, "{kin}");
+    assert!((pitch_td - pitch_fd).abs() < 0.05 * pitch_fd, "{kin}");
 }

@@ -866,7 +866,7 @@ fn resolve_coupled(spec: &CaseFile, env: &Environment, file: &Path) -> Result<Op
     };
     let mass = crate::platform::mass::assemble(&comps);
     let added_mass = PlatformModel::strip_added_mass(&strips, env.rho_water);
-    let model = PlatformModel {
+    let mut model = PlatformModel {
         mass,
         rho_water: env.rho_water,
         gravity: env.gravity,
@@ -878,7 +878,10 @@ fn resolve_coupled(spec: &CaseFile, env: &Environment, file: &Path) -> Result<Op
         rotor,
         wind,
         added_mass,
+        wave_kinematics: p.wave_kinematics,
+        strip_waves: None,
     };
+    model.cache_strip_waves(&waves);
     let i = &spec.initial;
     Ok(Some(Coupled {
         model,

@@ -67,6 +67,23 @@ pub struct PlatformSpec {
     /// Morison sections along the body z axis.
     #[serde(default)]
     pub morison: Vec<MorisonSpec>,
+    /// Where the Morison strips see the waves. Default `"undisplaced"`.
+    #[serde(default)]
+    pub wave_kinematics: WaveKinematics,
+}
+
+/// See [`PlatformSpec::wave_kinematics`].
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum WaveKinematics {
+    /// At each strip's position at rest: first-order consistent with linear (Airy) waves, as
+    /// OpenFAST HydroDyn's default (WaveDisp = 0).
+    #[default]
+    Undisplaced,
+    /// At each strip's displaced position. This adds part of the second-order loads (the
+    /// displacement times the kinematics' gradient, which has a mean: a drift) without the
+    /// others (free surface, convective acceleration, second-order potential).
+    Displaced,
 }
 
 /// `[[platform.morison]]`: a section of the spar, cut into strips.

@@ -4,8 +4,10 @@
 
 use super::kinematics::{gyroscopic_moment, l_dot, l_matrix, skew, t_gb};
 use super::mass::MassProperties;
+pub use crate::case::spec::WaveKinematics;
 use crate::kinematics::WaterKinematics;
-use crate::waves::Waves;
+use crate::vec3::V3;
+use crate::waves::{FixedPoints, Waves};
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 
 /// A Morison strip on the spar axis (body z).
@@ -58,6 +60,12 @@ pub struct PlatformModel {
     pub wind: Option<Vector3<f64>>,
     /// Added-mass matrix mu_inf from the submerged strips at rest (body frame, for [a; w_dot]).
     pub added_mass: Matrix6<f64>,
+    /// Where the strips see the waves (`[platform] wave_kinematics`, default undisplaced).
+    pub wave_kinematics: WaveKinematics,
+    /// The sea's kinematics at the strips' rest positions, precomputed
+    /// ([`PlatformModel::cache_strip_waves`]); used while the sea passed to
+    /// [`PlatformModel::morison_load`] is this one, the exact sum otherwise.
+    pub strip_waves: Option<FixedPoints>,
 }
 
 /// Linear interpolation in a sorted (x, y) table, held constant outside.
@@ -122,9 +130,26 @@ impl PlatformModel {
         )
     }
 
+    /// Rest position of a strip, global: on the axis below O_t, which sits at the origin at rest.
+    fn strip_rest(s: &Strip) -> V3 {
+        V3::new(0.0, 0.0, s.z)
+    }
+
+    /// Precomputes the kinematics of `waves` at the strips' rest positions, for the undisplaced
+    /// wave kinematics. A no-op for displaced kinematics or still water.
+    pub fn cache_strip_waves(&mut self, waves: &Waves) {
+        self.strip_waves = (self.wave_kinematics == WaveKinematics::Undisplaced && !waves.components.is_empty())
+            .then(|| FixedPoints::new(waves, &self.strips.iter().map(Self::strip_rest).collect::<Vec<_>>()));
+    }
+
     /// Morison strip theory on the relative velocity (Eqs. 40-43), normal to the spar axis, over
     /// the submerged strips: excitation by the water's acceleration and drag. The added mass of
     /// the body's own acceleration is on the left-hand side (mu_inf).
+    ///
+    /// The loads act normal to the displaced axis, on the strip's own velocity, over the strips
+    /// now below the SWL. The water's kinematics are taken per
+    /// [`PlatformModel::wave_kinematics`]: at the strip's rest position (undisplaced; none for a
+    /// strip above the SWL at rest) or at its displaced position.
     pub fn morison_load(
         &self,
         t: &Matrix3<f64>,
@@ -136,15 +161,11 @@ impl PlatformModel {
     ) -> Vector6<f64> {
         let tt = t.transpose();
         let e = tt * Vector3::z();
+        let pos = |s: &Strip| x + tt * Vector3::new(0.0, 0.0, s.z);
         let (mut f, mut m) = (Vector3::<f64>::zeros(), Vector3::<f64>::zeros());
-        for s in &self.strips {
+        let mut strip = |s: &Strip, u: V3, du: V3| {
             let rb = Vector3::new(0.0, 0.0, s.z);
-            let pos = x + tt * rb;
-            if pos.z >= 0.0 {
-                continue;
-            }
             let vel = v + tt * w.cross(&rb);
-            let (u, du) = waves.at(crate::vec3::V3::new(pos.x, pos.y, pos.z), time);
             let (u, du) = (Vector3::new(u.x, u.y, u.z), Vector3::new(du.x, du.y, du.z));
             let vr = u - vel;
             let vn = vr - e * vr.dot(&e);
@@ -156,6 +177,31 @@ impl PlatformModel {
             let fb = t * fg;
             f += fb;
             m += rb.cross(&fb);
+        };
+        match (self.wave_kinematics, &self.strip_waves) {
+            (WaveKinematics::Undisplaced, Some(fp)) if fp.is_for(waves) => {
+                fp.eval(time, |i, u, du| {
+                    let s = &self.strips[i];
+                    if pos(s).z < 0.0 {
+                        strip(s, u, du);
+                    }
+                });
+            }
+            (WaveKinematics::Undisplaced, _) => {
+                for s in self.strips.iter().filter(|s| pos(s).z < 0.0) {
+                    let (u, du) = waves.at(Self::strip_rest(s), time);
+                    strip(s, u, du);
+                }
+            }
+            (WaveKinematics::Displaced, _) => {
+                for s in &self.strips {
+                    let p = pos(s);
+                    if p.z < 0.0 {
+                        let (u, du) = waves.at(V3::new(p.x, p.y, p.z), time);
+                        strip(s, u, du);
+                    }
+                }
+            }
         }
         join(f, m)
     }
@@ -269,5 +315,92 @@ impl PlatformModel {
                 morison_seconds,
             },
         )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::case::Case;
+    use rand_chacha::rand_core::{RngCore, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    fn coupled(case: &str, sets: &[&str]) -> (PlatformModel, Waves) {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("cases")
+            .join(case);
+        let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+        let c = Case::load(&path, &sets).unwrap_or_else(|e| panic!("{e}"));
+        let cp = c.coupled.unwrap();
+        (cp.model, cp.waves)
+    }
+
+    #[test]
+    fn precomputed_strip_waves_match_the_exact_sum() {
+        // LC3's 200 JONSWAP components, ramp on, at random poses, velocities and times: the cached
+        // undisplaced kinematics against `Waves::at` at the same rest positions, to 1e-12 of the
+        // largest force and moment seen.
+        let (fast, waves) = coupled("oc3_lc3.toml", &[]);
+        assert_eq!(fast.wave_kinematics, WaveKinematics::Undisplaced);
+        assert!(fast.strip_waves.as_ref().is_some_and(|fp| fp.is_for(&waves)));
+        let exact = PlatformModel {
+            strip_waves: None,
+            ..fast.clone()
+        };
+        let mut rng = ChaCha8Rng::seed_from_u64(11);
+        let mut unit = || (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0;
+        let (mut err, mut scale) = ([0.0f64; 2], [0.0f64; 2]);
+        for i in 0..200 {
+            let time = if i < 20 {
+                10.0 * (unit() + 1.0)
+            } else {
+                2000.0 * (unit() + 1.0)
+            };
+            let ang = [0.05 * unit(), 0.1 * unit(), 0.1 * unit()];
+            let t = super::t_gb(ang[0], ang[1], ang[2]);
+            let x = Vector3::new(20.0 * unit(), 5.0 * unit(), unit());
+            let v = Vector3::new(2.0 * unit(), unit(), 0.5 * unit());
+            let w = Vector3::new(0.05 * unit(), 0.05 * unit(), 0.05 * unit());
+            let a = fast.morison_load(&t, &x, &v, &w, &waves, time);
+            let b = exact.morison_load(&t, &x, &v, &w, &waves, time);
+            for (k, r) in [(0, 0..3), (1, 3..6)] {
+                let d = (a - b).rows(r.start, 3).norm();
+                err[k] = err[k].max(d);
+                scale[k] = scale[k].max(b.rows(r.start, 3).norm());
+            }
+        }
+        println!(
+            "cached strip waves: force {:.2e}, moment {:.2e} of the largest",
+            err[0] / scale[0],
+            err[1] / scale[1]
+        );
+        assert!(err[0] < 1e-12 * scale[0] && err[1] < 1e-12 * scale[1]);
+    }
+
+    #[test]
+    fn displaced_kinematics_follow_the_strips_undisplaced_stay_at_rest() {
+        // A regular wave, the platform upright and at rest, shifted in surge: displaced kinematics
+        // repeat after one wavelength and change sign after half of one (inertia and drag on the
+        // water's own velocity are both odd in it); undisplaced kinematics do not see the shift.
+        let (und, waves) = coupled("oc3_lc1.toml", &[]);
+        let (disp, _) = coupled("oc3_lc1.toml", &["platform.wave_kinematics=\"displaced\""]);
+        assert_eq!(disp.wave_kinematics, WaveKinematics::Displaced);
+        assert!(disp.strip_waves.is_none());
+        let lambda = 2.0 * std::f64::consts::PI / waves.components[0].k;
+        let (t, z) = (Matrix3::identity(), Vector3::zeros());
+        let load = |m: &PlatformModel, surge: f64, time: f64| {
+            m.morison_load(&t, &Vector3::new(surge, 0.0, 0.0), &z, &z, &waves, time)
+        };
+        for time in [33.0, 47.5, 61.2] {
+            let rest = load(&und, 0.0, time);
+            assert!(rest.norm() > 1e5, "{rest}");
+            // The same points; the cached sum rounds the accelerations differently.
+            assert!((load(&disp, 0.0, time) - rest).norm() < 1e-12 * rest.norm());
+            assert_eq!(load(&und, lambda / 2.0, time), rest);
+            assert_eq!(load(&und, 7.3, time), rest);
+            assert!((load(&disp, lambda, time) - rest).norm() < 1e-9 * rest.norm());
+            assert!((load(&disp, lambda / 2.0, time) + rest).norm() < 1e-9 * rest.norm());
+            assert!((load(&disp, 7.3, time) - rest).norm() > 1e-2 * rest.norm());
+        }
     }
 }
