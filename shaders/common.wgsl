@@ -46,7 +46,8 @@ struct Counts {
     realizations: u32,
     nodes_total: u32,
     elems_total: u32,
-    // wave components bound; 1 when per-node kinematics are held in `kin`
+    // wave components bound; kin_held 1 when per-node kinematics are held in `kin` (2: taken at
+    // the nodes' static positions)
     wave_count: u32,
     kin_held: u32,
     // global index of the chunk's first realization; 1 when each realization has its own sea

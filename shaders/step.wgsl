@@ -20,7 +20,8 @@
 @group(0) @binding(5) var<storage, read_write> nodes: array<vec4<real>>;
 // two per element: state (sigma, length, 0, 0), force (e, tension + damping)
 @group(0) @binding(6) var<storage, read_write> elems: array<vec4<real>>;
-// two per line instance: fairlead displacement at t_n and at t_{n+1} (uploaded each coupling step)
+// three per line instance: fairlead displacement at t_n and at t_{n+1}, and the second difference
+// x_{n+1} - 2 x_n + x_{n-1} (uploaded each coupling step)
 @group(0) @binding(7) var<storage, read> fair: array<vec4<real>>;
 // two per line instance: fairlead force and anchor tension; anchor force and top tension
 @group(0) @binding(8) var<storage, read_write> out: array<vec4<real>>;
@@ -29,7 +30,8 @@
 
 // Seas: per sea a header and wave_count components (see airy_at in kinematics.wgsl).
 @group(0) @binding(11) var<storage, read> wave_components: array<vec4<real>>;
-// two per node: water velocity and acceleration held over the coupling step (when kin_held)
+// two per node: water velocity and acceleration held over the coupling step (when kin_held is
+// 1, at the node's position, or 2, at its static position)
 @group(0) @binding(12) var<storage, read_write> kin: array<vec4<real>>;
 
 struct Substep {
@@ -47,9 +49,18 @@ fn raise_flag(node: u32, m: u32) {
     atomicMin(&flags[2], m);
 }
 
+// Fairlead displacement at the fraction s of the coupling step: the parabola through t_{n-1}, t_n
+// and t_{n+1} (CPU twin: fairlead_path in src/line/kernel.rs).
+fn fair_at(inst: u32, s: real) -> vec3<real> {
+    let a = fair[3u * inst].xyz;
+    let b = fair[3u * inst + 1u].xyz;
+    let c = fair[3u * inst + 2u].xyz;
+    return a + (b - a) * s + c * (0.5 * s * (s - 1.0));
+}
+
 // Water at global node `gn`: the held per-node kinematics when waves are bound, else the current.
 fn node_water(g: Globals, gn: u32, pos: vec3<real>) -> WaterKin {
-    if (counts.kin_held == 1u) {
+    if (counts.kin_held != 0u) {
         return WaterKin(kin[2u * gn].xyz, kin[2u * gn + 1u].xyz);
     }
     return water_at(g, pos);
@@ -132,8 +143,6 @@ fn step_wg(@builtin(workgroup_id) wid: vec3<u32>, @builtin(num_workgroups) nwg: 
     }
     workgroupBarrier();
     let inv_h = g.step.y;
-    let fair_from = fair[2u * inst].xyz;
-    let fair_to = fair[2u * inst + 1u].xyz;
     let k = counts.substeps;
     for (var m = 0u; m < k; m++) {
         for (var i = lid; i < n; i += WG_SIZE) {
@@ -154,7 +163,7 @@ fn step_wg(@builtin(workgroup_id) wid: vec3<u32>, @builtin(num_workgroups) nwg: 
             wi[j] = vec4<real>(dnew, 0.0);
         }
         if (lid == 0u) {
-            let fl = mix(fair_from, fair_to, real(m + 1u) / real(k));
+            let fl = fair_at(inst, real(m + 1u) / real(k));
             wi[n] = vec4<real>(fl - wd[n].xyz, 0.0);
             wd[n] = vec4<real>(fl, 0.0);
             wi[0] = vec4<real>(0.0, 0.0, 0.0, 0.0);
@@ -213,7 +222,7 @@ fn nodes_pass(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgr
     let m = substep.m;
     if (j == n) {
         let inst = r * counts.lines_per_realization + l;
-        let fl = mix(fair[2u * inst].xyz, fair[2u * inst + 1u].xyz, real(m + 1u) / real(counts.substeps));
+        let fl = fair_at(inst, real(m + 1u) / real(counts.substeps));
         nodes[2u * gn] = vec4<real>(fl, 0.0);
         nodes[2u * gn + 1u] = vec4<real>(fl - disp, 0.0);
         return;
@@ -279,7 +288,11 @@ fn kinematics_pass(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_w
     }
     let ln = gn % counts.nodes_per_realization;
     let node_ref = refs[ln];
-    let d = nodes[2u * gn].xyz;
+    // kin_held 2: at the node's static position (its reference), else where it is.
+    var d = nodes[2u * gn].xyz;
+    if (counts.kin_held == 2u) {
+        d = vec3<real>(0.0, 0.0, 0.0);
+    }
     let pos = vec3<real>(node_ref.x + d.x, node_ref.y + d.y, node_ref.z + d.z + globals.seabed_z.x);
     let r = counts.first_realization + gn / counts.nodes_per_realization;
     let base = r * counts.sea_per_realization * (counts.wave_count + 1u);

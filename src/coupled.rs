@@ -249,7 +249,12 @@ pub fn cpu_backend_for(case: &Case, cp: &Coupled, st: &crate::statics::Statics) 
         case.mooring.h,
         case.mooring.substeps,
     );
-    b.hold_kinematics = case.spec.simulation.kinematics == KinematicsRefresh::Coupling;
+    b.parabolic_fairleads = case.spec.simulation.fairlead_path == crate::case::spec::FairleadPath::Parabolic;
+    match case.spec.simulation.kinematics {
+        KinematicsRefresh::Coupling => b.hold_kinematics = true,
+        KinematicsRefresh::Substep => b.hold_kinematics = false,
+        KinematicsRefresh::Undisplaced => b.hold_at_rest(&cp.waves),
+    }
     Box::new(b)
 }
 

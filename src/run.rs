@@ -176,13 +176,15 @@ pub fn initial_statics(case: &Case) -> Result<Statics, Error> {
 /// A CPU backend for `realizations` copies of the case, started from `st`.
 pub fn cpu_backend(case: &Case, st: &Statics, realizations: usize) -> CpuBackend {
     let state = BatchState::at_rest(&case.system, &st.positions, realizations);
-    CpuBackend::new(
+    let mut b = CpuBackend::new(
         case.system.clone(),
         state,
         case.water,
         case.mooring.h,
         case.mooring.substeps,
-    )
+    );
+    b.parabolic_fairleads = case.spec.simulation.fairlead_path == crate::case::spec::FairleadPath::Parabolic;
+    b
 }
 
 /// A GPU backend for `realizations` copies of the case's static state `st` on `ctx`.
@@ -194,6 +196,11 @@ pub fn gpu_backend(
     opts: GpuOptions,
 ) -> Result<GpuBackend, Error> {
     let state = BatchState::at_rest(&case.system, &st.positions, realizations);
+    let opts = GpuOptions {
+        undisplaced_kinematics: case.spec.simulation.kinematics == crate::case::spec::KinematicsRefresh::Undisplaced,
+        parabolic_fairleads: case.spec.simulation.fairlead_path == crate::case::spec::FairleadPath::Parabolic,
+        ..opts
+    };
     // The case's sea for a coupled case, else still water with the current.
     let still = Waves::still(case.system.env.depth, case.water.velocity);
     let water = case.coupled.as_ref().map(|c| &c.waves).unwrap_or(&still);

@@ -130,6 +130,7 @@ fn relax_line(
         h,
         substeps: 1,
         fair_from: fair,
+        fair_curvature: V3::ZERO,
         fair_to: fair,
         xi: p.xi,
     };

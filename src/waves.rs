@@ -256,9 +256,15 @@ pub struct FixedPoints {
     sh: Vec<f64>,
     cos_ks: Vec<f64>,
     sin_ks: Vec<f64>,
+    /// FNV-1a of the components' omegas and phases: the time phasors' identity.
+    phasor_key: u64,
 }
 
 thread_local! {
+    /// Which (sea, time) [`PHASORS`] holds, so that the strips and the line nodes of one
+    /// realization at one time share them (the values are bit for bit what a new computation
+    /// gives, so sharing changes nothing).
+    static PHASOR_KEY: std::cell::Cell<(u64, u64)> = const { std::cell::Cell::new((0, u64::MAX)) };
     /// Per-component time phasors of [`FixedPoints::eval`]: cos, sin, omega cos, omega sin, each
     /// `components` long. Reused so that a step allocates nothing.
     static PHASORS: std::cell::RefCell<Vec<f64>> = const { std::cell::RefCell::new(Vec::new()) };
@@ -277,6 +283,16 @@ impl FixedPoints {
             sh: vec![],
             cos_ks: vec![],
             sin_ks: vec![],
+            phasor_key: {
+                let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+                for c in &waves.components {
+                    for v in [c.omega, c.phase] {
+                        h ^= v.to_bits();
+                        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+                    }
+                }
+                h
+            },
         };
         for x in points {
             fp.start.push(fp.ch.len());
@@ -325,11 +341,14 @@ impl FixedPoints {
         let current = self.waves.current;
         PHASORS.with(|cell| {
             let mut buf = cell.borrow_mut();
+            let key = (self.phasor_key, t.to_bits());
+            let fresh = buf.len() == 4 * n && PHASOR_KEY.get() == key;
             buf.resize(4 * n, 0.0);
             let (cos_t, rest) = buf.split_at_mut(n);
             let (sin_t, rest) = rest.split_at_mut(n);
             let (wcos_t, wsin_t) = rest.split_at_mut(n);
-            for (j, c) in comps.iter().enumerate() {
+            PHASOR_KEY.set(key);
+            for (j, c) in comps.iter().enumerate().filter(|_| !fresh) {
                 // Bit for bit the argument `Waves::orbital` forms where k s = 0.
                 let (sn, cs) = (c.phase - c.omega * t).sin_cos();
                 cos_t[j] = cs;

@@ -307,62 +307,72 @@ fn the_non_finite_flag_names_the_node() {
 fn coupled_lc3_is_the_same_on_the_cpu_and_gpu_mooring_backends() {
     // The coupled OC3 system in the LC3 JONSWAP sea, 40 s, with the mooring on the CPU and on
     // the GPU (wave kinematics at the nodes in shaders/kinematics.wgsl, held over each coupling
-    // step as on the CPU). f64: every sample of platform motion and tension within 1e-8 of the
-    // channel's largest value; f32: tensions within 0.5 % of the static tension.
+    // step as on the CPU), with the kinematics at the nodes' static positions (the default) and
+    // where the nodes are. f64: every sample of platform motion and tension within 1e-8 of the
+    // channel's largest value; f32 (default kinematics): tensions within 0.5 % of the static
+    // tension.
     let Some(ctx) = gpu() else { return };
     use vfmoor::case::spec::BackendChoice;
     use vfmoor::run::{run, RunOptions};
-    let c = case("oc3_lc3.toml", &["simulation.duration=40"]);
-    let dir = tempfile::tempdir().unwrap();
-    let go = |b: BackendChoice, p: Precision, name: &str| {
-        let opts = RunOptions {
-            backend: Some(b),
-            precision: Some(p),
-            ..RunOptions::new(dir.path().join(name), 0.0)
-        };
-        let rep = run(&c, &opts).unwrap();
-        let text = std::fs::read_to_string(rep.timeseries).unwrap();
-        let mut l = text.lines();
-        let h: Vec<String> = l.next().unwrap().split(',').map(str::to_string).collect();
-        let rows: Vec<Vec<f64>> = l.map(|r| r.split(',').map(|x| x.parse().unwrap()).collect()).collect();
-        (h, rows)
-    };
-    let (h, cpu) = go(BackendChoice::Cpu, Precision::F64, "cpu");
-    let channels = [
-        "PtfmSurge",
-        "PtfmHeave",
-        "PtfmPitch",
-        "FairTen1",
-        "FairTen2",
-        "FairTen3",
-    ];
-    let worst = |other: &[Vec<f64>], name: &str| {
-        let i = h.iter().position(|x| x == name).unwrap();
-        let scale = cpu.iter().map(|r| r[i].abs()).fold(0.0, f64::max);
-        (
-            cpu.iter()
-                .zip(other)
-                .map(|(a, b)| (a[i] - b[i]).abs())
-                .fold(0.0, f64::max),
-            scale,
-        )
-    };
-    if ctx.adapter.shader_f64 {
-        let (_, g) = go(BackendChoice::Gpu, Precision::F64, "gpu64");
-        for n in channels {
-            let (d, s) = worst(&g, n);
-            println!("LC3 f64 {n}: largest difference {d:.3e} of {s:.3e}");
-            assert!(d <= 1e-8 * s, "{n}");
-        }
-    }
-    let (_, g) = go(BackendChoice::Gpu, Precision::F32, "gpu32");
-    let t_static = 911.5e3;
-    for n in ["FairTen1", "FairTen2", "FairTen3"] {
-        let (d, _) = worst(&g, n);
-        println!(
-            "LC3 f32 {n}: largest difference {d:.1} N = {:.4} % of the static tension",
-            100.0 * d / t_static
+    for kin in ["undisplaced", "coupling"] {
+        let c = case(
+            "oc3_lc3.toml",
+            &["simulation.duration=40", &format!("simulation.kinematics=\"{kin}\"")],
         );
-        assert!(d < 5e-3 * t_static);
+        let dir = tempfile::tempdir().unwrap();
+        let go = |b: BackendChoice, p: Precision, name: &str| {
+            let opts = RunOptions {
+                backend: Some(b),
+                precision: Some(p),
+                ..RunOptions::new(dir.path().join(name), 0.0)
+            };
+            let rep = run(&c, &opts).unwrap();
+            let text = std::fs::read_to_string(rep.timeseries).unwrap();
+            let mut l = text.lines();
+            let h: Vec<String> = l.next().unwrap().split(',').map(str::to_string).collect();
+            let rows: Vec<Vec<f64>> = l.map(|r| r.split(',').map(|x| x.parse().unwrap()).collect()).collect();
+            (h, rows)
+        };
+        let (h, cpu) = go(BackendChoice::Cpu, Precision::F64, "cpu");
+        let channels = [
+            "PtfmSurge",
+            "PtfmHeave",
+            "PtfmPitch",
+            "FairTen1",
+            "FairTen2",
+            "FairTen3",
+        ];
+        let worst = |other: &[Vec<f64>], name: &str| {
+            let i = h.iter().position(|x| x == name).unwrap();
+            let scale = cpu.iter().map(|r| r[i].abs()).fold(0.0, f64::max);
+            (
+                cpu.iter()
+                    .zip(other)
+                    .map(|(a, b)| (a[i] - b[i]).abs())
+                    .fold(0.0, f64::max),
+                scale,
+            )
+        };
+        if ctx.adapter.shader_f64 {
+            let (_, g) = go(BackendChoice::Gpu, Precision::F64, "gpu64");
+            for n in channels {
+                let (d, s) = worst(&g, n);
+                println!("LC3 ({kin}) f64 {n}: largest difference {d:.3e} of {s:.3e}");
+                assert!(d <= 1e-8 * s, "{kin} {n}");
+            }
+        }
+        if kin != "undisplaced" {
+            continue;
+        }
+        let (_, g) = go(BackendChoice::Gpu, Precision::F32, "gpu32");
+        let t_static = 911.5e3;
+        for n in ["FairTen1", "FairTen2", "FairTen3"] {
+            let (d, _) = worst(&g, n);
+            println!(
+                "LC3 ({kin}) f32 {n}: largest difference {d:.1} N = {:.4} % of the static tension",
+                100.0 * d / t_static
+            );
+            assert!(d < 5e-3 * t_static);
+        }
     }
 }

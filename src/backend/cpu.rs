@@ -31,6 +31,16 @@ pub struct CpuBackend<W: WaterKinematics = UniformCurrent> {
     pub hold_kinematics: bool,
     held_u: Vec<V3>,
     held_a: Vec<V3>,
+    /// With held kinematics: the sea's constants at every node's static position, when the
+    /// kinematics are taken there (`simulation.kinematics = "undisplaced"`).
+    fixed: Option<crate::waves::FixedPoints>,
+    /// The time the held kinematics are for (they are taken at the end of each step, where the
+    /// end forces use them, and held over the next step, as on the GPU).
+    held_t: Option<f64>,
+    /// Fairlead positions at the start of the last coupling step.
+    fair_prev: Vec<V3>,
+    /// Fairleads on the parabola through t_{n-1}, t_n, t_{n+1} instead of the straight line.
+    pub parabolic_fairleads: bool,
     kinematics_seconds: f64,
 }
 
@@ -49,22 +59,78 @@ impl<W: WaterKinematics> CpuBackend<W> {
             hold_kinematics: true,
             held_u: Vec::new(),
             held_a: Vec::new(),
+            fixed: None,
+            held_t: None,
+            fair_prev: Vec::new(),
+            parabolic_fairleads: false,
             kinematics_seconds: 0.0,
         };
         b.update_forces(0.0);
         b
     }
 
+    /// Takes the held kinematics of `waves` at the nodes' present (static) positions from now on,
+    /// instead of where the nodes are at each coupling step.
+    pub fn hold_at_rest(&mut self, waves: &crate::waves::Waves) {
+        self.hold_kinematics = true;
+        self.fixed = Some(crate::waves::FixedPoints::new(waves, &self.state.x));
+        self.held_t = None;
+        self.update_forces(0.0);
+    }
+
+    fn holds(&self) -> bool {
+        W::ACCELERATES && self.hold_kinematics
+    }
+
+    /// Evaluates the held kinematics at time `t` (at the static positions, or where the nodes
+    /// are), unless they are already for `t`.
+    fn hold_at(&mut self, t: f64) {
+        if self.held_t.is_some_and(|h| (h - t).abs() <= 1e-9 * self.h) {
+            return;
+        }
+        let tk = std::time::Instant::now();
+        self.held_u.resize(self.state.x.len(), V3::ZERO);
+        self.held_a.resize(self.state.x.len(), V3::ZERO);
+        if let Some(fp) = &self.fixed {
+            let (hu, ha) = (&mut self.held_u, &mut self.held_a);
+            fp.eval(t, |i, u, a| {
+                hu[i] = u;
+                ha[i] = a;
+            });
+        } else {
+            for ((x, u), a) in self.state.x.iter().zip(&mut self.held_u).zip(&mut self.held_a) {
+                (*u, *a) = self.water.at(*x, t);
+            }
+        }
+        self.held_t = Some(t);
+        self.kinematics_seconds += tk.elapsed().as_secs_f64();
+    }
+
     pub fn state(&self) -> &BatchState {
         &self.state
     }
 
+    /// End forces at time `t`, with the kinematics held for the next step when they are held.
     fn update_forces(&mut self, t: f64) {
         let n_lines = self.sys.lines.len();
+        let npr = self.sys.nodes_per_realization();
+        let hold = self.holds();
+        if hold {
+            self.hold_at(t);
+        }
         for r in 0..self.state.realizations {
             for (li, p) in self.sys.lines.iter().enumerate() {
                 let line = self.state.line(&self.sys, r, li);
-                self.forces[r * n_lines + li] = end_forces(p, &self.sys.seabed, &self.water, line, t, self.h);
+                self.forces[r * n_lines + li] = if hold {
+                    let n0 = r * npr + self.sys.node_offset[li];
+                    let held = Held {
+                        velocity: &self.held_u[n0..n0 + p.nodes()],
+                        acceleration: &self.held_a[n0..n0 + p.nodes()],
+                    };
+                    end_forces(p, &self.sys.seabed, &held, line, t, self.h)
+                } else {
+                    end_forces(p, &self.sys.seabed, &self.water, line, t, self.h)
+                };
             }
         }
     }
@@ -96,19 +162,16 @@ impl<W: WaterKinematics> LineBackend for CpuBackend<W> {
         let n_lines = self.sys.lines.len();
         assert_eq!(fair_from.len(), self.state.realizations * n_lines);
         assert_eq!(fair_to.len(), fair_from.len());
-        let hold = W::ACCELERATES && self.hold_kinematics;
+        let hold = self.holds();
         if hold {
-            let tk = std::time::Instant::now();
-            // Kinematics at the start of the coupling step, node positions held.
-            self.held_u.resize(self.state.x.len(), V3::ZERO);
-            self.held_a.resize(self.state.x.len(), V3::ZERO);
-            for ((x, u), a) in self.state.x.iter().zip(&mut self.held_u).zip(&mut self.held_a) {
-                (*u, *a) = self.water.at(*x, t0);
-            }
-            self.kinematics_seconds += tk.elapsed().as_secs_f64();
+            // Held from the end of the last step (or taken now), node positions as they are.
+            self.hold_at(t0);
         }
+        // The fairleads at t_{n-1} are the last step's starting points (none yet: straight lines).
+        let curved = self.parabolic_fairleads && self.fair_prev.len() == fair_from.len();
         let (sys, water, h, k) = (&self.sys, &self.water, self.h, self.substeps);
         let (held_u, held_a) = (&self.held_u, &self.held_a);
+        let fair_prev = &self.fair_prev;
         let npr = sys.nodes_per_realization();
         let run = |(idx, mut line): (usize, crate::line::state::LineMut<'_>)| -> Result<(), (usize, NonFinite)> {
             let li = idx % n_lines;
@@ -119,6 +182,11 @@ impl<W: WaterKinematics> LineBackend for CpuBackend<W> {
                 substeps: k,
                 fair_from: fair_from[idx],
                 fair_to: fair_to[idx],
+                fair_curvature: if curved {
+                    fair_to[idx] - fair_from[idx] * 2.0 + fair_prev[idx]
+                } else {
+                    V3::ZERO
+                },
                 xi: p.xi,
             };
             let r = if hold {
@@ -156,6 +224,10 @@ impl<W: WaterKinematics> LineBackend for CpuBackend<W> {
                 node: nf.node,
                 time: nf.time,
             });
+        }
+        if self.parabolic_fairleads {
+            self.fair_prev.clear();
+            self.fair_prev.extend_from_slice(fair_from);
         }
         self.update_forces(t0 + k as f64 * h);
         Ok(())

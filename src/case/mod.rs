@@ -130,30 +130,8 @@ fn validate_ensemble(spec: &CaseFile, file: &Path) -> Result<(), Error> {
         e.stats_from,
         "start of the statistics in s",
     )?;
-    if e.stats_from >= spec.simulation.duration {
-        return Err(Error::input(
-            file,
-            "ensemble.stats_from",
-            format!(
-                "= {} s leaves nothing of the {} s record",
-                e.stats_from, spec.simulation.duration
-            ),
-            "give a start before simulation.duration",
-        ));
-    }
     if let Some(w) = e.window {
         positive(file, "ensemble.window", w, "extreme-value window in s, e.g. 3600")?;
-        if w > spec.simulation.duration - e.stats_from + 1e-9 {
-            return Err(Error::input(
-                file,
-                "ensemble.window",
-                format!(
-                    "= {w} s is longer than the record after stats_from ({} s)",
-                    spec.simulation.duration - e.stats_from
-                ),
-                "shorten the window or lengthen simulation.duration",
-            ));
-        }
     }
     if e.batch == Some(0) {
         return Err(Error::input(
@@ -205,6 +183,37 @@ fn validate_ensemble(spec: &CaseFile, file: &Path) -> Result<(), Error> {
             d,
             "nominal chain diameter in m, e.g. 0.0625",
         )?;
+    }
+    Ok(())
+}
+
+/// The checks of `[ensemble]` against the record, made when an ensemble runs (a plain run of the
+/// same case, perhaps shortened, does not use them).
+pub fn validate_ensemble_record(spec: &CaseFile, file: &Path) -> Result<(), Error> {
+    let e = &spec.ensemble;
+    if e.stats_from >= spec.simulation.duration {
+        return Err(Error::input(
+            file,
+            "ensemble.stats_from",
+            format!(
+                "= {} s leaves nothing of the {} s record",
+                e.stats_from, spec.simulation.duration
+            ),
+            "give a start before simulation.duration",
+        ));
+    }
+    if let Some(w) = e.window {
+        if w > spec.simulation.duration - e.stats_from + 1e-9 {
+            return Err(Error::input(
+                file,
+                "ensemble.window",
+                format!(
+                    "= {w} s is longer than the record after stats_from ({} s)",
+                    spec.simulation.duration - e.stats_from
+                ),
+                "shorten the window or lengthen simulation.duration",
+            ));
+        }
     }
     Ok(())
 }

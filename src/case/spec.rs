@@ -298,19 +298,39 @@ pub struct SimulationSpec {
     /// overrides it.
     #[serde(default)]
     pub precision: Precision,
-    /// When time-varying water kinematics reach the line nodes: "coupling" (default: once per
-    /// coupling step, node positions held) or "substep" (every mooring step).
+    /// Where and when the wave kinematics reach the line nodes: "undisplaced" (default: once per
+    /// coupling step at each node's static position), "coupling" (once per coupling step where
+    /// the nodes are) or "substep" (every mooring step where the nodes are; CPU only).
     #[serde(default)]
     pub kinematics: KinematicsRefresh,
+    /// The fairlead's path over a coupling step: "straight" (default, method.md section 3: the
+    /// straight line at the secant velocity) or "parabolic" (through the positions at t_{n-1},
+    /// t_n and t_{n+1}: its velocity does not jump at each coupling step).
+    #[serde(default)]
+    pub fairlead_path: FairleadPath,
+}
+
+/// See [`SimulationSpec::fairlead_path`].
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum FairleadPath {
+    #[default]
+    Straight,
+    Parabolic,
 }
 
 /// See [`SimulationSpec::kinematics`].
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum KinematicsRefresh {
-    #[default]
+    /// Once per coupling step at the nodes' positions then, held over its substeps.
     Coupling,
+    /// At every mooring step at the nodes' positions (CPU only).
     Substep,
+    /// Once per coupling step at each node's static position (first-order consistent, as the
+    /// platform's undisplaced strips), held over its substeps.
+    #[default]
+    Undisplaced,
 }
 
 /// Which line backend runs a case.

@@ -162,6 +162,7 @@ impl Ensemble {
             ));
         }
         let spec = &base.spec;
+        crate::case::validate_ensemble_record(spec, path)?;
         let stats_from = spec.ensemble.stats_from;
         let window = spec.ensemble.window.unwrap_or(spec.simulation.duration - stats_from);
         let (d, source) = match spec.fatigue.nominal_diameter {
@@ -482,6 +483,9 @@ fn run_gpu_batch(
             case.mooring.substeps,
             GpuOptions {
                 precision,
+                undisplaced_kinematics: case.spec.simulation.kinematics
+                    == crate::case::spec::KinematicsRefresh::Undisplaced,
+                parabolic_fairleads: case.spec.simulation.fairlead_path == crate::case::spec::FairleadPath::Parabolic,
                 ..Default::default()
             },
         )?;

@@ -273,8 +273,10 @@ mod tests {
 
     #[test]
     fn fatigue_of_a_sine_tension_matches_miner_in_closed_form() {
-        // FairTen1 = 900 kN + 300 kN sin(2 pi t / 10) sampled at 0.1 s for 3600 s: 360 cycles of
-        // 600 kN. Miner: D = n s^m / a_D with s = 0.6 MN / (2 pi d^2 / 4) (DNV-OS-E301 studless).
+        // FairTen1 = 900 kN + 300 kN sin(2 pi t / 10) sampled at 0.1 s for 3600 s, from the mean
+        // up and back to it: 359.5 cycles of 600 kN and two half cycles of 300 kN (the quarter
+        // periods at the ends). Miner: D = sum n s^m / a_D with s = range / (2 pi d^2 / 4)
+        // (DNV-OS-E301 studless chain).
         let names = vec!["FairTen1".to_string()];
         let curve = TnCurve::studless_chain(0.0625);
         let mut acc = Accumulator::new(&names, 0.0, 3600.0, curve, 1e4);
@@ -283,13 +285,14 @@ mod tests {
             acc.push(t, &[9.0e5 + 3.0e5 * (2.0 * std::f64::consts::PI * t / 10.0).sin()]);
         }
         let r = acc.finish(0, 1, vec![], 3600.0, None);
-        let s = 0.6e6 / (2.0 * std::f64::consts::PI * 0.0625f64.powi(2) / 4.0) / 1e6;
-        let closed = 360.0 * s.powi(3) / 6.0e10;
+        let s = |range: f64| range / (2.0 * std::f64::consts::PI * 0.0625f64.powi(2) / 4.0) / 1e6;
+        let closed = (359.5 * s(0.6e6).powi(3) + 2.0 * 0.5 * s(0.3e6).powi(3)) / 6.0e10;
         let f = &r.fatigue[0];
-        assert!((f.damage - closed).abs() < 1e-3 * closed, "{} vs {closed}", f.damage);
-        assert!((f.damage_per_hour - closed).abs() < 1e-3 * closed);
-        assert!((f.cycles - 360.0).abs() <= 1.0);
-        // All 600 kN ranges in bin 59 (590..600 kN) or 60.
-        assert!((f.histogram[59..].iter().sum::<f64>() - f.cycles).abs() < 1.0);
+        assert!((f.damage - closed).abs() < 1e-9 * closed, "{} vs {closed}", f.damage);
+        assert!((f.damage_per_hour - closed).abs() < 1e-9 * closed);
+        assert_eq!(f.cycles, 360.5);
+        // The 600 kN ranges in bin 59 (590..600 kN) or 60, the 300 kN ones in 29 or 30.
+        assert!((f.histogram[59..].iter().sum::<f64>() - 359.5).abs() < 1e-12);
+        assert!((f.histogram[29..=30].iter().sum::<f64>() - 1.0).abs() < 1e-12);
     }
 }

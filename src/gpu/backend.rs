@@ -40,6 +40,11 @@ pub struct GpuOptions {
     pub max_realizations_per_chunk: Option<usize>,
     /// Wait for the GPU between stepping and readback, to time them apart (one more wait per step).
     pub profile: bool,
+    /// Take the wave kinematics at each node's static position (`simulation.kinematics =
+    /// "undisplaced"`) instead of where it is.
+    pub undisplaced_kinematics: bool,
+    /// Fairleads on the parabola through t_{n-1}, t_n, t_{n+1} instead of the straight line.
+    pub parabolic_fairleads: bool,
 }
 
 impl Default for GpuOptions {
@@ -49,6 +54,8 @@ impl Default for GpuOptions {
             kernel: None,
             max_realizations_per_chunk: None,
             profile: false,
+            undisplaced_kinematics: false,
+            parabolic_fairleads: false,
         }
     }
 }
@@ -108,6 +115,9 @@ pub struct GpuBackend {
     readback: wgpu::Buffer,
     readback_size: u64,
     fair_host: Vec<u8>,
+    /// Fairlead positions at the start of the last coupling step (for the parabolic path).
+    fair_prev: Vec<V3>,
+    parabolic: bool,
     globals_host: Vec<u8>,
     forces: Vec<EndForces>,
     profile: bool,
@@ -418,7 +428,13 @@ impl GpuBackend {
                 nodes_total: (nr * npr) as u32,
                 elems_total: (nr * epr) as u32,
                 wave_count: if waves_on { water.components.len() as u32 } else { 0 },
-                kin_held: waves_on as u32,
+                kin_held: if !waves_on {
+                    0
+                } else if opts.undisplaced_kinematics {
+                    2
+                } else {
+                    1
+                },
                 first_realization: first as u32,
                 sea_per_realization: (seas.len() > 1) as u32,
             };
@@ -447,13 +463,13 @@ impl GpuBackend {
             let elems = buf("elems", &elem_bytes, s);
             let fair = dev.create_buffer(&wgpu::BufferDescriptor {
                 label: Some("fair"),
-                size: inst as u64 * 2 * v4,
+                size: inst as u64 * 3 * v4,
                 usage: s,
                 mapped_at_creation: false,
             });
             let out = dev.create_buffer(&wgpu::BufferDescriptor {
                 label: Some("out"),
-                size: inst as u64 * 2 * v4,
+                size: inst as u64 * 3 * v4,
                 usage: s,
                 mapped_at_creation: false,
             });
@@ -518,7 +534,9 @@ impl GpuBackend {
         ctx.check()?;
         let mut b = GpuBackend {
             ctx,
-            fair_host: Vec::with_capacity(per_chunk * n_lines * 2 * v4 as usize),
+            fair_host: Vec::with_capacity(per_chunk * n_lines * 3 * v4 as usize),
+            fair_prev: Vec::new(),
+            parabolic: opts.parabolic_fairleads,
             globals_host: Vec::with_capacity(4 * v4 as usize),
             forces: vec![EndForces::default(); realizations * n_lines],
             sys,
@@ -595,15 +613,24 @@ impl GpuBackend {
         self.fill_globals(t0, t_kin);
         queue.write_buffer(&self.globals, 0, &self.globals_host);
         let mut host = 0.0;
+        // The fairleads at t_{n-1} are the last step's starting points (none yet: straight lines),
+        // as on the CPU (`fairlead_path` in src/line/kernel.rs).
+        let curved = self.parabolic && stepping && self.fair_prev.len() == fair_from.len();
         for ch in &self.chunks {
             let th = Instant::now();
             self.fair_host.clear();
+            let prev = &self.fair_prev;
             let rows = (0..ch.realizations * n_lines).flat_map(|i| {
                 let idx = ch.first * n_lines + i;
                 let l = i % n_lines;
                 let r = self.refs[self.sys.node_offset[l] + self.sys.lines[l].segments];
                 let (a, b) = (fair_from[idx] - r, fair_to[idx] - r);
-                [[a.x, a.y, a.z, 0.0], [b.x, b.y, b.z, 0.0]]
+                let c = if curved {
+                    fair_to[idx] - fair_from[idx] * 2.0 + prev[idx]
+                } else {
+                    V3::ZERO
+                };
+                [[a.x, a.y, a.z, 0.0], [b.x, b.y, b.z, 0.0], [c.x, c.y, c.z, 0.0]]
             });
             layout::push_vec4s(self.prec, rows, &mut self.fair_host);
             host += th.elapsed().as_secs_f64();
@@ -772,7 +799,10 @@ impl LineBackend for GpuBackend {
 
     fn step(&mut self, t0: f64, fair_from: &[V3], fair_to: &[V3]) -> Result<(), Error> {
         assert_eq!(fair_from.len(), self.realizations * self.sys.lines.len());
-        self.run(t0, fair_from, fair_to, true)
+        let r = self.run(t0, fair_from, fair_to, true);
+        self.fair_prev.clear();
+        self.fair_prev.extend_from_slice(fair_from);
+        r
     }
 
     fn end_forces(&self) -> &[EndForces] {

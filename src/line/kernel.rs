@@ -30,8 +30,21 @@ pub struct StepSpan {
     pub fair_from: V3,
     /// Fairlead position at the end of the coupling step [m].
     pub fair_to: V3,
+    /// Second difference of the fairlead positions x(t_{n+1}) - 2 x(t_n) + x(t_{n-1}) [m]: the
+    /// fairlead follows the parabola through the three (zero: the straight line).
+    pub fair_curvature: V3,
     /// Mass-proportional damping xi [1/s] (the line's own, or dynamic relaxation's).
     pub xi: f64,
+}
+
+/// The fairlead position at the fraction `s` of the coupling step: the parabola through
+/// x(t_{n-1}), x(t_n) and x(t_{n+1}), x_n + s (x_{n+1} - x_n) + s (s - 1) / 2 c (c the second
+/// difference). Its velocity is then continuous to second order across coupling steps, where the
+/// straight line jumps by the fairlead's acceleration times dt at each one (GPU twin: `fair_at` in
+/// step.wgsl).
+#[inline(always)]
+pub fn fairlead_path(span: &StepSpan, s: f64) -> V3 {
+    span.fair_from + (span.fair_to - span.fair_from) * s + span.fair_curvature * (0.5 * s * (s - 1.0))
 }
 
 /// The first node that became non-finite.
@@ -101,7 +114,7 @@ pub fn step_line<W: WaterKinematics>(
     let area = 2.0 * p.contact_area_share;
     for m in 0..span.substeps {
         let t = span.t0 + m as f64 * h;
-        let fair_new = span.fair_from.lerp(span.fair_to, (m + 1) as f64 / span.substeps as f64);
+        let fair_new = fairlead_path(span, (m + 1) as f64 / span.substeps as f64);
         // Velocities are lagged, (x^n - x^{n-1}) / h: the explicit scheme has no x^{n+1} yet.
         let mut v_j = (x[1] - xp[1]) * inv_h;
         let mut lo = element(
