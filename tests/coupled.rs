@@ -438,3 +438,45 @@ fn lc1_against_the_frequency_domain(kin: &str) {
     assert!((surge_td - surge_fd).abs() < 0.05 * surge_fd, "{kin}");
     assert!((pitch_td - pitch_fd).abs() < 0.05 * pitch_fd, "{kin}");
 }
+
+#[test]
+fn lc3_coupling_choices_stay_close_to_the_reference_scheme() {
+    // LC3 over 100 s against the method's reference scheme (dt = 0.01 s, fairleads on the straight
+    // line, kinematics where the nodes are: method.md section 3). The shipped case takes
+    // dt = 0.05 s with the parabolic fairlead path and the kinematics at the nodes' static
+    // positions (README, Speed). The parabola must take out most of the coupling error of the
+    // straight line at 0.05 s (RMS of FairTen1 below half of it; measured 56 N against 260 N),
+    // leave FairTen1 within 1 kN of the reference everywhere (0.1 % of the
+    // tension; measured 234 N), and the static-position kinematics must change the tensions by
+    // under 10 N (measured 2.1 N; README, kinematics at the line nodes).
+    let rms_and_max = |a: &[f64], b: &[f64]| {
+        let d: Vec<f64> = a.iter().zip(b).map(|(x, y)| (x - y).abs()).collect();
+        let rms = (d.iter().map(|x| x * x).sum::<f64>() / d.len() as f64).sqrt();
+        (rms, d.iter().cloned().fold(0.0, f64::max))
+    };
+    let ten = |sets: &[&str]| {
+        let mut all = vec!["simulation.duration=100"];
+        all.extend_from_slice(sets);
+        let (h, rows) = series(&case("oc3_lc3.toml", &all));
+        column(&h, &rows, "FairTen1").1
+    };
+    let reference = ten(&[
+        "simulation.dt=0.01",
+        "simulation.fairlead_path=\"straight\"",
+        "simulation.kinematics=\"coupling\"",
+    ]);
+    // The reference's rows every 0.1 s are the shipped case's rows too (output_dt = 0.1 s).
+    let shipped = ten(&[]);
+    let straight = ten(&["simulation.fairlead_path=\"straight\""]);
+    let moving = ten(&["simulation.kinematics=\"coupling\""]);
+    assert_eq!(reference.len(), shipped.len());
+    let (rms_p, max_p) = rms_and_max(&shipped, &reference);
+    let (rms_s, max_s) = rms_and_max(&straight, &reference);
+    let (_, max_k) = rms_and_max(&shipped, &moving);
+    println!(
+        "FairTen1 against the reference: parabolic RMS {rms_p:.1} N, max {max_p:.1} N; straight RMS {rms_s:.1} N, max {max_s:.1} N; kinematics at rest against where the nodes are: {max_k:.2} N"
+    );
+    assert!(rms_p < 0.5 * rms_s, "parabolic {rms_p} N against straight {rms_s} N");
+    assert!(max_p < 1000.0, "{max_p} N");
+    assert!(max_k < 10.0, "{max_k} N");
+}

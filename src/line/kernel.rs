@@ -205,3 +205,35 @@ pub fn end_forces<W: WaterKinematics>(
         top_tension,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_parabolic_fairlead_path_is_exact_for_a_quadratic_motion() {
+        // x(t) = x0 + v t + a t^2 / 2 sampled at t = -1, 0, 1 (coupling steps): the path through
+        // the three reproduces x at every fraction s of the step, and the straight line (zero
+        // curvature) the chord.
+        let (x0, v, a) = (
+            V3::new(1.0, -2.0, 0.5),
+            V3::new(0.3, 0.1, -0.2),
+            V3::new(-0.4, 0.25, 0.05),
+        );
+        let x = |t: f64| x0 + v * t + a * (0.5 * t * t);
+        let mut span = StepSpan {
+            t0: 0.0,
+            h: 0.1,
+            substeps: 10,
+            fair_from: x(0.0),
+            fair_to: x(1.0),
+            fair_curvature: x(1.0) - x(0.0) * 2.0 + x(-1.0),
+            xi: 0.0,
+        };
+        for s in [0.0, 0.1, 0.37, 0.5, 0.9, 1.0] {
+            assert!((fairlead_path(&span, s) - x(s)).norm() < 1e-14, "s = {s}");
+        }
+        span.fair_curvature = V3::ZERO;
+        assert!((fairlead_path(&span, 0.5) - (x(0.0) + x(1.0)) * 0.5).norm() < 1e-14);
+    }
+}
