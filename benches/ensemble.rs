@@ -36,15 +36,9 @@ fn bench(c: &mut Criterion) {
                 bench.iter(|| {
                     let _ = std::fs::remove_dir_all(&scratch);
                     let opts = EnsembleOptions {
-                        out_dir: scratch.clone(),
-                        first: 0,
-                        count: n,
                         backend: Some(b),
                         precision: p,
-                        keep_series: vec![],
-                        resume: false,
-                        progress: false,
-                        batch: None,
+                        ..EnsembleOptions::new(scratch.clone(), 0, n)
                     };
                     run(&case, &sets, &opts).expect("ensemble")
                 })

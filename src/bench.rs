@@ -287,15 +287,9 @@ pub fn ensemble_sweep(
             for p in precs {
                 let _ = std::fs::remove_dir_all(&scratch);
                 let opts = crate::ensemble::EnsembleOptions {
-                    out_dir: scratch.clone(),
-                    first: 0,
-                    count: n,
                     backend: Some(b),
                     precision: p,
-                    keep_series: vec![],
-                    resume: false,
-                    progress: false,
-                    batch: None,
+                    ..crate::ensemble::EnsembleOptions::new(scratch.clone(), 0, n)
                 };
                 let doc = crate::ensemble::run(case, &sets, &opts);
                 let _ = std::fs::remove_dir_all(&scratch);

@@ -332,15 +332,13 @@ fn real_main() -> Result<()> {
             quiet,
         } => {
             let opts = vfmoor::ensemble::EnsembleOptions {
-                out_dir: out.clone(),
-                first,
-                count: realizations,
                 backend,
                 precision,
                 keep_series,
                 resume,
                 progress: !quiet,
                 batch,
+                ..vfmoor::ensemble::EnsembleOptions::new(out.clone(), first, realizations)
             };
             let doc = vfmoor::ensemble::run(&case, &sets, &opts)?;
             print_ensemble(&doc, &out);

@@ -27,15 +27,8 @@ fn short_sets() -> Vec<String> {
 
 fn opts(dir: &Path, first: usize, count: usize) -> EnsembleOptions {
     EnsembleOptions {
-        out_dir: dir.to_path_buf(),
-        first,
-        count,
         backend: Some(BackendChoice::Cpu),
-        precision: None,
-        keep_series: vec![],
-        resume: false,
-        progress: false,
-        batch: None,
+        ..EnsembleOptions::new(dir, first, count)
     }
 }
 

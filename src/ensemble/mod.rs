@@ -52,6 +52,24 @@ pub struct EnsembleOptions {
     pub batch: Option<usize>,
 }
 
+impl EnsembleOptions {
+    /// Realizations `first..first + count` into `out_dir` on the case's backend, no kept series,
+    /// no resume, no progress bar, the default batch.
+    pub fn new(out_dir: impl Into<PathBuf>, first: usize, count: usize) -> EnsembleOptions {
+        EnsembleOptions {
+            out_dir: out_dir.into(),
+            first,
+            count,
+            backend: None,
+            precision: None,
+            keep_series: vec![],
+            resume: false,
+            progress: false,
+            batch: None,
+        }
+    }
+}
+
 /// The i-th output (from 0) of SplitMix64 seeded with `base`, shifted right by one bit.
 pub fn realization_seed(base: u64, i: usize) -> u64 {
     let mut z = base.wrapping_add((i as u64).wrapping_add(1).wrapping_mul(0x9E37_79B9_7F4A_7C15));

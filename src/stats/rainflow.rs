@@ -40,46 +40,15 @@ pub fn turning_points(x: &[f64]) -> Vec<f64> {
     out
 }
 
-/// Rainflow cycles of a series (ASTM E1049 5.4.4).
+/// Rainflow cycles of a series (ASTM E1049 5.4.4): the streaming count of [`Rainflow`] over the
+/// whole record.
 pub fn count(x: &[f64]) -> Vec<Cycle> {
     let mut cycles = Vec::new();
-    let mut stack: Vec<f64> = Vec::new();
-    for p in turning_points(x) {
-        stack.push(p);
-        while stack.len() >= 3 {
-            let n = stack.len();
-            let x_range = (stack[n - 1] - stack[n - 2]).abs();
-            let y_range = (stack[n - 2] - stack[n - 3]).abs();
-            if x_range < y_range {
-                break;
-            }
-            if n == 3 {
-                // Y contains the starting point: half a cycle, discard its first point.
-                cycles.push(Cycle {
-                    range: y_range,
-                    mean: 0.5 * (stack[0] + stack[1]),
-                    count: 0.5,
-                });
-                stack.remove(0);
-            } else {
-                cycles.push(Cycle {
-                    range: y_range,
-                    mean: 0.5 * (stack[n - 3] + stack[n - 2]),
-                    count: 1.0,
-                });
-                let last = stack[n - 1];
-                stack.truncate(n - 3);
-                stack.push(last);
-            }
-        }
+    let mut rf = Rainflow::default();
+    for &v in x {
+        rf.push(v, &mut |c| cycles.push(c));
     }
-    for w in stack.windows(2) {
-        cycles.push(Cycle {
-            range: (w[1] - w[0]).abs(),
-            mean: 0.5 * (w[0] + w[1]),
-            count: 0.5,
-        });
-    }
+    rf.finish(&mut |c| cycles.push(c));
     cycles
 }
 
@@ -213,9 +182,10 @@ mod tests {
     }
 
     #[test]
-    fn streaming_counts_the_same_cycles_as_the_whole_record() {
-        // A rough record with plateaus, repeated values and a NaN: the streaming count must give
-        // the very cycles of `count`, in order.
+    fn streaming_turning_points_are_those_of_the_whole_record() {
+        // A rough record with plateaus, repeated values and a NaN: counting it sample by sample
+        // must give the very cycles of counting its turning points (`turning_points`, found on
+        // the whole record), in order. The ASTM example above checks the counting itself.
         let mut s = 12345u64;
         let mut x: Vec<f64> = (0..5000)
             .map(|i| {
@@ -226,16 +196,9 @@ mod tests {
             .collect();
         x[100] = x[99];
         x[2000] = f64::NAN;
-        for astm in [vec![-2.0, 1.0, -3.0, 5.0, -1.0, 3.0, -4.0, 4.0, -2.0], x] {
-            let whole = count(&astm);
-            let mut streamed = vec![];
-            let mut rf = Rainflow::default();
-            for &v in &astm {
-                rf.push(v, &mut |c| streamed.push(c));
-            }
-            rf.finish(&mut |c| streamed.push(c));
-            assert_eq!(streamed, whole);
-        }
+        let tp = turning_points(&x);
+        assert!(tp.len() > 100 && tp.len() < x.len());
+        assert_eq!(count(&x), count(&tp));
     }
 
     #[test]
