@@ -114,6 +114,8 @@ pub struct Plan {
     pub window: f64,
     pub vary: Vec<VarySpec>,
     pub fatigue: FatigueSpec,
+    /// The JONSWAP Hs every realization has (none when it is varied or the sea is not JONSWAP).
+    pub hs_target: Option<f64>,
     /// The nominal diameter used [m], and where it came from.
     pub nominal_diameter: f64,
     pub nominal_diameter_source: String,
@@ -206,6 +208,11 @@ impl Ensemble {
             window,
             vary: spec.ensemble.vary.clone(),
             fatigue: f.clone(),
+            hs_target: spec
+                .waves
+                .as_ref()
+                .filter(|w| w.kind == "jonswap" && !spec.ensemble.vary.iter().any(|v| v.key == "waves.hs"))
+                .and_then(|w| w.hs),
             nominal_diameter: d,
             nominal_diameter_source: source,
             first: 0,
@@ -577,9 +584,9 @@ pub fn write_outputs(dir: &Path, plan: &Plan, records: &[Record], run: Value) ->
         &dir.join("realizations.csv"),
         summary::realizations_csv(records, &keys).as_bytes(),
     )?;
-    let hs_target = plan_hs(plan);
     let mut doc = json!({"plan": plan});
-    if let (Value::Object(d), Value::Object(s)) = (&mut doc, summary::statistics(records, plan.window, hs_target)) {
+    if let (Value::Object(d), Value::Object(s)) = (&mut doc, summary::statistics(records, plan.window, plan.hs_target))
+    {
         d.extend(s);
     }
     // The time-series plot uses the first kept realization of the range.
@@ -596,23 +603,6 @@ pub fn write_outputs(dir: &Path, plan: &Plan, records: &[Record], run: Value) ->
     doc["run"] = run;
     write_json(&dir.join("ensemble.json"), &doc)?;
     Ok(doc)
-}
-
-/// The Hs the plan asks for, when it is one number (not varied).
-fn plan_hs(plan: &Plan) -> Option<f64> {
-    if plan.vary.iter().any(|v| v.key == "waves.hs") {
-        return None;
-    }
-    let set = plan
-        .sets
-        .iter()
-        .rev()
-        .find_map(|s| s.strip_prefix("waves.hs=").and_then(|v| v.trim().parse().ok()));
-    set.or_else(|| {
-        let text = std::fs::read_to_string(&plan.case).ok()?;
-        let t: toml::Table = toml::from_str(&text).ok()?;
-        t.get("waves")?.get("hs")?.as_float()
-    })
 }
 
 /// Runs realizations `first..first + count` of the case into `opts.out_dir`.

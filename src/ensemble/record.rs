@@ -186,6 +186,12 @@ impl Accumulator {
         simulated: f64,
         reason: Option<String>,
     ) -> Record {
+        let failed = reason.is_some();
+        if failed {
+            // A failed realization keeps its reason, not statistics of a record cut short.
+            self.names.clear();
+            self.fatigue.clear();
+        }
         let record_seconds = if self.t_last.is_finite() {
             (self.t_last - self.stats_from).max(0.0)
         } else {
@@ -233,7 +239,7 @@ impl Accumulator {
             .elevation
             .and_then(|i| self.stats[i].finish())
             .map(|s| 4.0 * s.std)
-            .filter(|h| *h > 0.0);
+            .filter(|h| *h > 0.0 && !failed);
         Record {
             realization,
             seed,
