@@ -259,3 +259,34 @@ fn plot_writes_a_png_and_names_a_missing_channel() {
     ]);
     assert!(!ok && err.contains("NoSuch") && err.contains("FairTen1"), "{err}");
 }
+
+#[test]
+fn ensemble_and_merge_refuse_what_they_cannot_use() {
+    // A prescribed-motion case has no sea to draw; a folder without plan.json is no shard;
+    // zero realizations run nothing. Each names the file or option and a fix, and exits 1.
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("e");
+    let out = out.to_str().unwrap();
+    for (args, key) in [
+        (
+            vec![
+                "ensemble",
+                "cases/oc3_mooring.toml",
+                "--realizations",
+                "2",
+                "--out",
+                out,
+            ],
+            "`platform`: is missing",
+        ),
+        (
+            vec!["ensemble", "cases/oc3_lc3.toml", "--realizations", "0", "--out", out],
+            "`--realizations`: = 0",
+        ),
+        (vec!["merge", "cases", "--out", out], "`plan.json`: is missing"),
+    ] {
+        let (ok, _, err) = vfmoor(&args);
+        assert!(!ok, "{args:?}");
+        assert!(err.contains(key) && err.contains("fix:"), "{args:?}: {err}");
+    }
+}

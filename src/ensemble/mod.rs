@@ -612,10 +612,10 @@ pub fn run(path: &Path, sets: &[String], opts: &EnsembleOptions) -> Result<Value
     let dir = &opts.out_dir;
     if opts.count == 0 {
         return Err(Error::input(
+            "command line",
             "--realizations",
-            "--realizations",
-            "= 0",
-            "ask for at least one realization",
+            "= 0 runs nothing",
+            "ask for at least one realization, e.g. --realizations 16",
         ));
     }
     let mut plan = ens.plan.clone();
@@ -738,6 +738,14 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<Value, Error> {
     let mut simulated = 0.0;
     let mut backends = vec![];
     for d in dirs {
+        if !d.join("plan.json").exists() {
+            return Err(Error::input(
+                d,
+                "plan.json",
+                "is missing: this is not a folder written by `vfmoor ensemble`",
+                "give the --out folders of the shards' `vfmoor ensemble` runs",
+            ));
+        }
         let p: Plan = read_json(&d.join("plan.json"))?;
         match &plan {
             None => plan = Some(p.clone()),
