@@ -133,15 +133,17 @@ fn the_gpu_batch_gives_each_realization_its_cpu_statistics() {
 
 #[test]
 fn shards_merge_into_the_single_run_and_a_killed_run_resumes_to_it() {
+    // 300 s realizations, so that the one-thread run killed below is caught between records.
     let tmp = tempfile::tempdir().unwrap();
-    let sets = short_sets();
+    let mut sets = short_sets();
+    sets[0] = "simulation.duration=300".into();
     let single = tmp.path().join("single");
     let mut o = opts(&single, 0, 5);
     o.keep_series = vec![1];
     let doc = run(&lc3(), &sets, &o).unwrap();
     assert_eq!(doc["realizations"]["completed"], 5);
-    // 2 whole 20 s windows in the 40 s record of each realization.
-    assert_eq!(doc["maxima"]["FairTen1"]["samples"], 10);
+    // 13 whole 20 s windows in the 270 s record of each realization (the last 10 s are not one).
+    assert_eq!(doc["maxima"]["FairTen1"]["samples"], 65);
     assert_eq!(doc["window_seconds"], 20.0);
     for p in [
         "plots/tension_series.png",
@@ -171,7 +173,8 @@ fn shards_merge_into_the_single_run_and_a_killed_run_resumes_to_it() {
         .to_string();
     assert!(err.contains("realization 0") && err.contains("disjoint"), "{err}");
 
-    // Killed: the binary is stopped once its first realization is on disk, then resumed.
+    // Killed: the binary, on one thread (one realization at a time), is stopped once its first
+    // realization is on disk, then resumed.
     let killed = tmp.path().join("killed");
     let mut cmd = std::process::Command::new(env!("CARGO_BIN_EXE_vfmoor"));
     cmd.args([
@@ -190,7 +193,11 @@ fn shards_merge_into_the_single_run_and_a_killed_run_resumes_to_it() {
     for s in &sets {
         cmd.args(["--set", s]);
     }
-    let mut child = cmd.stdout(std::process::Stdio::null()).spawn().unwrap();
+    let mut child = cmd
+        .env("RAYON_NUM_THREADS", "1")
+        .stdout(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
     let t0 = std::time::Instant::now();
     loop {
         let n = read_records(&killed).map(|r| r.len()).unwrap_or(0);
