@@ -32,13 +32,63 @@ pub fn read_run(dir: &Path, label: &str) -> Result<Run, Error> {
     })
 }
 
-fn plot_err(path: &Path, e: impl std::fmt::Display) -> Error {
+/// Colours of successive series (matplotlib's first four).
+pub(crate) const COLOURS: [RGBColor; 4] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+];
+
+/// A plotting failure as an error that names the output file.
+pub(crate) fn plot_err(path: &Path, e: impl std::fmt::Display) -> Error {
     Error::io(path, std::io::Error::other(e.to_string()))
+}
+
+/// Makes the bundled font the "sans-serif" of every plot.
+pub(crate) fn register_font() {
+    let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
+}
+
+/// A chart with f64 axes.
+pub(crate) type Chart2d<'a, DB> =
+    ChartContext<'a, DB, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>;
+
+/// Draws `pts` as a line of `colour`, named `label` in the legend.
+pub(crate) fn labelled_line<'a, DB: DrawingBackend + 'a>(
+    chart: &mut Chart2d<'a, DB>,
+    pts: Vec<(f64, f64)>,
+    colour: RGBColor,
+    label: &str,
+    out: &Path,
+) -> Result<(), Error> {
+    chart
+        .draw_series(LineSeries::new(pts, colour.stroke_width(2)))
+        .map_err(|e| plot_err(out, e))?
+        .label(label)
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2)));
+    Ok(())
+}
+
+/// Draws the legend of `chart` at `position`.
+pub(crate) fn legend<'a, DB: DrawingBackend + 'a, CT: CoordTranslate>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    position: SeriesLabelPosition,
+    out: &Path,
+) -> Result<(), Error> {
+    chart
+        .configure_series_labels()
+        .position(position)
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 14))
+        .draw()
+        .map_err(|e| plot_err(out, e))
 }
 
 /// Draws `channels` of `runs` from time `from` into `out` (PNG), titled `title`.
 pub fn plot(runs: &[Run], channels: &[String], from: f64, title: &str, out: &Path) -> Result<(), Error> {
-    let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
+    register_font();
     for ch in channels {
         for r in runs {
             if !r.header.iter().any(|h| h == ch) {
@@ -57,12 +107,6 @@ pub fn plot(runs: &[Run], channels: &[String], from: f64, title: &str, out: &Pat
     let (top, body) = root.split_vertically(40);
     top.titled(title, ("sans-serif", 22)).map_err(|e| plot_err(out, e))?;
     let panels = body.split_evenly((channels.len(), 1));
-    let colours = [
-        RGBColor(31, 119, 180),
-        RGBColor(214, 39, 40),
-        RGBColor(44, 160, 44),
-        RGBColor(148, 103, 189),
-    ];
     for (panel, ch) in panels.iter().zip(channels) {
         let series: Vec<(String, Vec<(f64, f64)>)> = runs
             .iter()
@@ -115,21 +159,10 @@ pub fn plot(runs: &[Run], channels: &[String], from: f64, title: &str, out: &Pat
             .draw()
             .map_err(|e| plot_err(out, e))?;
         for (k, (label, pts)) in series.into_iter().enumerate() {
-            let c = colours[k % colours.len()];
-            chart
-                .draw_series(LineSeries::new(pts, c.stroke_width(2)))
-                .map_err(|e| plot_err(out, e))?
-                .label(label)
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+            labelled_line(&mut chart, pts, COLOURS[k % COLOURS.len()], &label, out)?;
         }
         if runs.len() > 1 {
-            chart
-                .configure_series_labels()
-                .background_style(WHITE.mix(0.8))
-                .border_style(BLACK)
-                .label_font(("sans-serif", 14))
-                .draw()
-                .map_err(|e| plot_err(out, e))?;
+            legend(&mut chart, SeriesLabelPosition::MiddleRight, out)?;
         }
     }
     root.present().map_err(|e| plot_err(out, e))?;

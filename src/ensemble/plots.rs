@@ -3,19 +3,15 @@
 //! rainflow range histogram.
 
 use super::record::Record;
-use crate::plot::{plot, read_run};
+use crate::plot::{labelled_line, legend, plot, plot_err, read_run, register_font, COLOURS};
 use crate::stats::gumbel::Gumbel;
 use crate::Error;
 use plotters::prelude::*;
 use std::path::{Path, PathBuf};
 
-fn plot_err(path: &Path, e: impl std::fmt::Display) -> Error {
-    Error::io(path, std::io::Error::other(e.to_string()))
-}
-
-const BLUE_: RGBColor = RGBColor(31, 119, 180);
-const RED_: RGBColor = RGBColor(214, 39, 40);
-const GREEN_: RGBColor = RGBColor(44, 160, 44);
+const BLUE_: RGBColor = COLOURS[0];
+const RED_: RGBColor = COLOURS[1];
+const GREEN_: RGBColor = COLOURS[2];
 
 /// The fairlead tension with the largest mean maximum, and that channel's maxima [N].
 pub fn governing_tension(records: &[Record]) -> Option<(String, Vec<f64>)> {
@@ -44,11 +40,7 @@ pub fn governing_tension(records: &[Record]) -> Option<(String, Vec<f64>)> {
 /// Writes the plots into `dir/plots/` and returns their paths. `series` is a kept realization's
 /// folder, if any.
 pub fn write_all(dir: &Path, records: &[Record], range_bin: f64, series: Option<&Path>) -> Result<Vec<PathBuf>, Error> {
-    let _ = plotters::style::register_font(
-        "sans-serif",
-        FontStyle::Normal,
-        include_bytes!("../../assets/DejaVuSans.ttf"),
-    );
+    register_font();
     let pd = dir.join("plots");
     std::fs::create_dir_all(&pd).map_err(|e| Error::io(&pd, e))?;
     let mut out = vec![];
@@ -137,19 +129,9 @@ fn histogram_of_maxima(ch: &str, x: &[f64], out: &Path) -> Result<(), Error> {
             .map(|i| x0 + (x1 - x0) * i as f64 / 200.0)
             .map(|v| (v, pdf(&g, v)))
             .collect();
-        chart
-            .draw_series(LineSeries::new(pts, c.stroke_width(2)))
-            .map_err(|e| plot_err(out, e))?
-            .label(label)
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+        labelled_line(&mut chart, pts, c, label, out)?;
     }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .label_font(("sans-serif", 14))
-        .draw()
-        .map_err(|e| plot_err(out, e))?;
+    legend(&mut chart, SeriesLabelPosition::MiddleRight, out)?;
     root.present().map_err(|e| plot_err(out, e))
 }
 
@@ -195,23 +177,9 @@ fn probability_plot(ch: &str, x: &[f64], out: &Path) -> Result<(), Error> {
         .label("maxima (Gringorten positions)")
         .legend(|(x, y)| Circle::new((x + 10, y), 3, BLUE_.filled()));
     for (g, c, label) in [(ml, RED_, "maximum likelihood"), (mm, GREEN_, "moments")] {
-        chart
-            .draw_series(LineSeries::new(
-                vec![(y0, v(&g, y0)), (y1, v(&g, y1))],
-                c.stroke_width(2),
-            ))
-            .map_err(|e| plot_err(out, e))?
-            .label(label)
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+        labelled_line(&mut chart, vec![(y0, v(&g, y0)), (y1, v(&g, y1))], c, label, out)?;
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperLeft)
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .label_font(("sans-serif", 14))
-        .draw()
-        .map_err(|e| plot_err(out, e))?;
+    legend(&mut chart, SeriesLabelPosition::UpperLeft, out)?;
     root.present().map_err(|e| plot_err(out, e))
 }
 
