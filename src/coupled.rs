@@ -164,20 +164,29 @@ impl<'a> CoupledBatch<'a> {
         let t1 = t0 + case.dt;
         let tp = Instant::now();
         let (seas, states, moor) = (&self.seas, &self.states, &self.moor);
-        let step_one = |r: usize| {
+        // Each realization's platform writes its own slots: nothing is allocated per step.
+        let step_one = |(r, ((next, thrust), ms)): (usize, ((&mut Vector6<f64>, &mut f64), &mut f64))| {
             let cp = seas[r];
-            cp.model.step(&states[r], case.dt, t0, &cp.waves, &moor[r])
+            let (x, loads) = cp.model.step(&states[r], case.dt, t0, &cp.waves, &moor[r]);
+            *next = x;
+            *thrust = loads.thrust;
+            *ms += loads.morison_seconds;
         };
-        let stepped: Vec<_> = if seas.len() > 1 {
+        if seas.len() > 1 {
             use rayon::prelude::*;
-            (0..seas.len()).into_par_iter().map(step_one).collect()
+            self.next
+                .par_iter_mut()
+                .zip(self.thrust.par_iter_mut())
+                .zip(self.morison_seconds.par_iter_mut())
+                .enumerate()
+                .for_each(step_one);
         } else {
-            vec![step_one(0)]
-        };
-        for (r, (x, loads)) in stepped.into_iter().enumerate() {
-            self.next[r] = x;
-            self.thrust[r] = loads.thrust;
-            self.morison_seconds[r] += loads.morison_seconds;
+            self.next
+                .iter_mut()
+                .zip(self.thrust.iter_mut())
+                .zip(self.morison_seconds.iter_mut())
+                .enumerate()
+                .for_each(step_one);
         }
         self.timings.platform += tp.elapsed().as_secs_f64();
         self.timings.platform_morison = self.morison_seconds.iter().sum();
