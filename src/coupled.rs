@@ -258,7 +258,7 @@ pub fn cpu_backend_for(case: &Case, cp: &Coupled, st: &crate::statics::Statics) 
         case.mooring.h,
         case.mooring.substeps,
     );
-    b.parabolic_fairleads = case.spec.simulation.fairlead_path == crate::case::spec::FairleadPath::Parabolic;
+    b.parabolic_fairleads = case.parabolic_fairleads();
     match case.spec.simulation.kinematics {
         KinematicsRefresh::Coupling => b.hold_kinematics = true,
         KinematicsRefresh::Substep => b.hold_kinematics = false,

@@ -183,11 +183,12 @@ pub fn cpu_backend(case: &Case, st: &Statics, realizations: usize) -> CpuBackend
         case.mooring.h,
         case.mooring.substeps,
     );
-    b.parabolic_fairleads = case.spec.simulation.fairlead_path == crate::case::spec::FairleadPath::Parabolic;
+    b.parabolic_fairleads = case.parabolic_fairleads();
     b
 }
 
-/// A GPU backend for `realizations` copies of the case's static state `st` on `ctx`.
+/// A GPU backend for `realizations` copies of the case's static state `st` on `ctx`, all in the
+/// case's sea (still water with the current for a case without one).
 pub fn gpu_backend(
     case: &Case,
     st: &Statics,
@@ -195,20 +196,32 @@ pub fn gpu_backend(
     ctx: Arc<GpuContext>,
     opts: GpuOptions,
 ) -> Result<GpuBackend, Error> {
+    let still = Waves::still(case.system.env.depth, case.water.velocity);
+    let water = case.coupled.as_ref().map(|c| &c.waves).unwrap_or(&still);
+    gpu_backend_in(case, st, realizations, &[water], ctx, opts)
+}
+
+/// As [`gpu_backend`], in `seas`: one for all realizations or one each. The case's kinematics
+/// and fairlead-path choices override those of `opts`.
+pub fn gpu_backend_in(
+    case: &Case,
+    st: &Statics,
+    realizations: usize,
+    seas: &[&Waves],
+    ctx: Arc<GpuContext>,
+    opts: GpuOptions,
+) -> Result<GpuBackend, Error> {
     let state = BatchState::at_rest(&case.system, &st.positions, realizations);
     let opts = GpuOptions {
         undisplaced_kinematics: case.spec.simulation.kinematics == crate::case::spec::KinematicsRefresh::Undisplaced,
-        parabolic_fairleads: case.spec.simulation.fairlead_path == crate::case::spec::FairleadPath::Parabolic,
+        parabolic_fairleads: case.parabolic_fairleads(),
         ..opts
     };
-    // The case's sea for a coupled case, else still water with the current.
-    let still = Waves::still(case.system.env.depth, case.water.velocity);
-    let water = case.coupled.as_ref().map(|c| &c.waves).unwrap_or(&still);
     GpuBackend::new(
         ctx,
         case.system.clone(),
         &state,
-        &[water],
+        seas,
         case.mooring.h,
         case.mooring.substeps,
         opts,

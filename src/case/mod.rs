@@ -63,6 +63,11 @@ pub struct Coupled {
 }
 
 impl Case {
+    /// Whether the fairleads follow the parabolic path (`simulation.fairlead_path`).
+    pub fn parabolic_fairleads(&self) -> bool {
+        self.spec.simulation.fairlead_path == spec::FairleadPath::Parabolic
+    }
+
     /// Reads, overrides (`key=value` strings) and validates a case file.
     pub fn load(path: &Path, sets: &[String]) -> Result<Case, Error> {
         let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;

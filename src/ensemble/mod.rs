@@ -18,9 +18,8 @@ pub mod summary;
 use crate::case::spec::{BackendChoice, FatigueSpec, VarySpec};
 use crate::case::{Case, Coupled};
 use crate::coupled::{channel_names, cpu_backend_for, initial_state, CoupledBatch};
-use crate::gpu::backend::{GpuBackend, GpuOptions};
+use crate::gpu::backend::GpuOptions;
 use crate::gpu::{GpuContext, Precision};
-use crate::line::state::BatchState;
 use crate::output::{write_atomic, SeriesWriter};
 use crate::run::{resolve_backend, Resolved};
 use crate::stats::fatigue::TnCurve;
@@ -497,20 +496,15 @@ fn run_gpu_batch(
     let n_steps = (case.duration / case.dt - 1e-9).ceil() as usize;
     let n_ch = channel_names(case.system.lines.len()).len();
     while !live.is_empty() {
-        let state = BatchState::at_rest(&case.system, &st.positions, live.len());
         let seas: Vec<&crate::waves::Waves> = live.iter().map(|m| &m.coupled().waves).collect();
-        let backend = GpuBackend::new(
-            ctx.clone(),
-            case.system.clone(),
-            &state,
+        let backend = crate::run::gpu_backend_in(
+            case,
+            st,
+            live.len(),
             &seas,
-            case.mooring.h,
-            case.mooring.substeps,
+            ctx.clone(),
             GpuOptions {
                 precision,
-                undisplaced_kinematics: case.spec.simulation.kinematics
-                    == crate::case::spec::KinematicsRefresh::Undisplaced,
-                parabolic_fairleads: case.spec.simulation.fairlead_path == crate::case::spec::FairleadPath::Parabolic,
                 ..Default::default()
             },
         )?;
