@@ -69,8 +69,8 @@ impl<W: WaterKinematics> CpuBackend<W> {
         b
     }
 
-    /// Takes the held kinematics of `waves` at the nodes' present (static) positions from now on,
-    /// instead of where the nodes are at each coupling step.
+    /// Takes the held kinematics of `waves` at the nodes' present positions, the static ones when
+    /// called on a new backend (at t = 0), instead of where the nodes are at each coupling step.
     pub fn hold_at_rest(&mut self, waves: &crate::waves::Waves) {
         self.hold_kinematics = true;
         self.fixed = Some(crate::waves::FixedPoints::new(waves, &self.state.x));
