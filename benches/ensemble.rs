@@ -5,7 +5,7 @@
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use std::path::Path;
-use vfmoor::case::spec::BackendChoice;
+use vfmoor::backend::BackendChoice;
 use vfmoor::ensemble::{run, EnsembleOptions};
 use vfmoor::gpu::Precision;
 

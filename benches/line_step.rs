@@ -3,10 +3,10 @@
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use std::path::Path;
-use vfmoor::backend::LineBackend;
 use vfmoor::case::Case;
+use vfmoor::drive::factory::{cpu_backend, Water};
+use vfmoor::drive::{fairleads, initial_statics};
 use vfmoor::motion::Pose;
-use vfmoor::run::{cpu_backend, fairleads, initial_statics};
 use vfmoor::vec3::V3;
 
 fn bench(c: &mut Criterion) {
@@ -16,7 +16,7 @@ fn bench(c: &mut Criterion) {
     let n_lines = case.system.lines.len();
     let mut group = c.benchmark_group("oc3_case_b_coupling_step");
     for realizations in [1usize, 16] {
-        let mut backend = cpu_backend(&case, &st, realizations);
+        let mut backend = cpu_backend(&case, &st, realizations, Water::Still).unwrap();
         let node_steps = (case.system.nodes_per_realization() * case.mooring.substeps * realizations) as u64;
         group.throughput(Throughput::Elements(node_steps));
         let (mut from, mut to) = (

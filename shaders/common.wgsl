@@ -5,16 +5,32 @@
 //
 // Host mirrors of every struct here live in src/gpu/layout.rs: keep the two in sync.
 
-// Per-line parameters (uniform array, one entry per line of a realization).
+// Per-line parameters (uniform array, one entry per line of a realization; LineParams in
+// src/line/mod.rs holds the same quantities).
 struct LineReal {
-    // l0 [m], 1/l0 [1/m], E [Pa], A [m^2]
-    axial: vec4<real>,
-    // BA [N s], xi [1/s], node mass M_j [kg], wet weight w [N/m]
-    mass: vec4<real>,
-    // one node's share of one element: drag normal, drag tangential [kg/m], added normal, added tangential [kg]
-    hydro: vec4<real>,
-    // displaced mass share [kg], seabed contact area share [m^2], unused x2
-    extra: vec4<real>,
+    // unstretched element length l0 [m] and 1 / l0 [1/m]
+    l0: real,
+    inv_l0: real,
+    // Young's modulus E [Pa] and cross-section area A [m^2]
+    e_mod: real,
+    area: real,
+    // axial damping BA [N s], internal damping xi [1/s]
+    ba: real,
+    xi: real,
+    // interior node mass M_j [kg], wet weight w [N/m]
+    node_mass: real,
+    wet_weight: real,
+    // one node's share of one element: drag normal, drag tangential [kg/m], added normal,
+    // added tangential, displaced mass [kg]
+    drag_normal: real,
+    drag_tangential: real,
+    added_normal: real,
+    added_tangential: real,
+    displaced: real,
+    // seabed contact area of one node's share of one element [m^2]
+    contact_area_share: real,
+    _pad0: real,
+    _pad1: real,
 }
 
 struct LineInfo {
@@ -25,16 +41,23 @@ struct LineInfo {
 }
 
 struct Globals {
-    // h [s], 1/h [1/s], t0 [s] (start of the coupling step), unused
-    step: vec4<real>,
-    // uniform current [m/s], unused
+    // uniform current [m/s] in xyz
     current: vec4<real>,
-    // seabed stiffness [Pa/m], damping [Pa s/m], friction [-], friction velocity [m/s]
-    seabed: vec4<real>,
-    // seabed z [m], unused x3
-    seabed_z: vec4<real>,
-    // wave time: t_kin - t_epoch, t_kin [s] (see airy_at), unused x2
-    waves: vec4<real>,
+    // mooring step h [s], 1 / h [1/s], start of the coupling step t0 [s], seabed height z [m]
+    h: real,
+    inv_h: real,
+    t0: real,
+    seabed_z: real,
+    // seabed stiffness [Pa/m], damping [Pa s/m], friction coefficient [-], friction velocity [m/s]
+    seabed_stiffness: real,
+    seabed_damping: real,
+    seabed_friction: real,
+    seabed_friction_velocity: real,
+    // the kinematics' time t_kin - t_epoch and t_kin [s] (see airy_at)
+    wave_dt: real,
+    wave_t: real,
+    _pad0: real,
+    _pad1: real,
 }
 
 struct Counts {

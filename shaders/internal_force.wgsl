@@ -11,7 +11,7 @@ struct AxialSection {
 }
 
 fn axial_section(p: LineReal) -> AxialSection {
-    return AxialSection(p.axial.x, p.axial.y, p.axial.z, p.axial.w);
+    return AxialSection(p.l0, p.inv_l0, p.e_mod, p.area);
 }
 
 // Total-form stress E eps [Pa].
@@ -44,5 +44,5 @@ fn element_force(p: LineReal, d: vec3<real>, v_a: vec3<real>, v_b: vec3<real>, s
     let e = d * (1.0 / l);
     let s = axial_section(p);
     let tension = path_unit(state, l, s);
-    return vec4<real>(e, tension + axial_damping(p.mass.x, e, v_a, v_b, s.inv_l0));
+    return vec4<real>(e, tension + axial_damping(p.ba, e, v_a, v_b, s.inv_l0));
 }

@@ -11,7 +11,7 @@ struct MorisonShare {
 }
 
 fn morison_share(p: LineReal) -> MorisonShare {
-    return MorisonShare(p.hydro.x, p.hydro.y, p.hydro.z, p.hydro.w, p.extra.x);
+    return MorisonShare(p.drag_normal, p.drag_tangential, p.added_normal, p.added_tangential, p.displaced);
 }
 
 fn drag_share(v_rel: vec3<real>, e: vec3<real>, c: MorisonShare) -> vec3<real> {

@@ -9,7 +9,7 @@ struct SeabedParams {
 }
 
 fn seabed_params(g: Globals) -> SeabedParams {
-    return SeabedParams(g.seabed.x, g.seabed.y, g.seabed.z, g.seabed.w);
+    return SeabedParams(g.seabed_stiffness, g.seabed_damping, g.seabed_friction, g.seabed_friction_velocity);
 }
 
 // e^y - 1 for |y| <= 1 by its Taylor series (to y^18 / 18!, below 1e-17): exact near 0.

@@ -9,30 +9,30 @@
 // element vector plus the difference of displacements, so f32 keeps millimetre steps of nodes
 // hundreds of metres out (gpu-notes.md). Node refs hold z relative to the seabed.
 
-@group(0) @binding(0) var<uniform> globals: Globals;
-@group(0) @binding(1) var<uniform> counts: Counts;
-@group(0) @binding(2) var<uniform> lines: array<LineReal, MAX_LINES>;
-@group(0) @binding(3) var<uniform> infos: array<LineInfo, MAX_LINES>;
+@group(0) @binding(B_GLOBALS) var<uniform> globals: Globals;
+@group(0) @binding(B_COUNTS) var<uniform> counts: Counts;
+@group(0) @binding(B_LINES) var<uniform> lines: array<LineReal, MAX_LINES>;
+@group(0) @binding(B_INFOS) var<uniform> infos: array<LineInfo, MAX_LINES>;
 // nodes_per_realization node references (x, y, z - z_bot, line index), then
 // elems_per_realization reference element vectors (xyz, line index).
-@group(0) @binding(4) var<storage, read> refs: array<vec4<real>>;
+@group(0) @binding(B_REFS) var<storage, read> refs: array<vec4<real>>;
 // two per node: displacement from its reference, increment x^n - x^{n-1}
-@group(0) @binding(5) var<storage, read_write> nodes: array<vec4<real>>;
+@group(0) @binding(B_NODES) var<storage, read_write> nodes: array<vec4<real>>;
 // two per element: state (sigma, length, 0, 0), force (e, tension + damping)
-@group(0) @binding(6) var<storage, read_write> elems: array<vec4<real>>;
+@group(0) @binding(B_ELEMS) var<storage, read_write> elems: array<vec4<real>>;
 // three per line instance: fairlead displacement at t_n and at t_{n+1}, and the second difference
 // x_{n+1} - 2 x_n + x_{n-1} (uploaded each coupling step)
-@group(0) @binding(7) var<storage, read> fair: array<vec4<real>>;
+@group(0) @binding(B_FAIR) var<storage, read> fair: array<vec4<real>>;
 // two per line instance: fairlead force and anchor tension; anchor force and top tension
-@group(0) @binding(8) var<storage, read_write> out: array<vec4<real>>;
+@group(0) @binding(B_OUT) var<storage, read_write> out: array<vec4<real>>;
 // 0: set when a value became non-finite, 1: lowest such node (global index), 2: lowest substep
-@group(0) @binding(10) var<storage, read_write> flags: array<atomic<u32>, 4>;
+@group(0) @binding(B_FLAGS) var<storage, read_write> flags: array<atomic<u32>, 4>;
 
 // Seas: per sea a header and wave_count components (see airy_at in kinematics.wgsl).
-@group(0) @binding(11) var<storage, read> wave_components: array<vec4<real>>;
+@group(0) @binding(B_WAVE_COMPONENTS) var<storage, read> wave_components: array<vec4<real>>;
 // two per node: water velocity and acceleration held over the coupling step (when kin_held is
 // 1, at the node's position, or 2, at its static position)
-@group(0) @binding(12) var<storage, read_write> kin: array<vec4<real>>;
+@group(0) @binding(B_KIN) var<storage, read_write> kin: array<vec4<real>>;
 
 struct Substep {
     m: u32,
@@ -41,7 +41,7 @@ struct Substep {
     _pad2: u32,
 }
 // Substep index of the two-pass variant, bound at a dynamic offset per dispatch.
-@group(0) @binding(9) var<uniform> substep: Substep;
+@group(0) @binding(B_SUBSTEP) var<uniform> substep: Substep;
 
 fn raise_flag(node: u32, m: u32) {
     atomicMax(&flags[0], 1u);
@@ -68,10 +68,10 @@ fn node_water(g: Globals, gn: u32, pos: vec3<real>) -> WaterKin {
 
 // Increment x^{n+1} - x^n of an interior node from its state and its two elements' forces.
 fn node_increment(p: LineReal, g: Globals, gn: u32, node_ref: vec4<real>, disp: vec3<real>, incr: vec3<real>, lo: vec4<real>, hi: vec4<real>) -> vec3<real> {
-    let h = g.step.x;
-    let v = incr * g.step.y;
+    let h = g.h;
+    let v = incr * g.inv_h;
     let gap = node_ref.z + disp.z;
-    let pos = vec3<real>(node_ref.x + disp.x, node_ref.y + disp.y, gap + g.seabed_z.x);
+    let pos = vec3<real>(node_ref.x + disp.x, node_ref.y + disp.y, gap + g.seabed_z);
     let w = node_water(g, gn, pos);
     let v_rel = w.velocity - v;
     let c = morison_share(p);
@@ -79,10 +79,10 @@ fn node_increment(p: LineReal, g: Globals, gn: u32, node_ref: vec4<real>, disp: 
     f = f + drag_share(v_rel, lo.xyz, c) + drag_share(v_rel, hi.xyz, c);
     f = f + fluid_inertia_share(w.acceleration, lo.xyz, c) + fluid_inertia_share(w.acceleration, hi.xyz, c);
     // Two halves of the wet weight w l0.
-    f.z = f.z - 0.5 * p.mass.w * p.axial.x - 0.5 * p.mass.w * p.axial.x;
+    f.z = f.z - 0.5 * p.wet_weight * p.l0 - 0.5 * p.wet_weight * p.l0;
     let added = add_added_mass_share(add_added_mass_share(sym3_zero(), lo.xyz, c), hi.xyz, c);
-    f = f + seabed_force(gap, v, 2.0 * p.extra.y, seabed_params(g));
-    return central_difference_increment(incr, f, p.mass.z, added, p.mass.y, h);
+    f = f + seabed_force(gap, v, 2.0 * p.contact_area_share, seabed_params(g));
+    return central_difference_increment(incr, f, p.node_mass, added, p.xi, h);
 }
 
 // Where line instance `inst` (realization-major, then line) sits in the buffers.
@@ -142,7 +142,7 @@ fn step_wg(@builtin(workgroup_id) wid: vec3<u32>, @builtin(num_workgroups) nwg: 
         ws[i] = elems[2u * (eb + i)].xy;
     }
     workgroupBarrier();
-    let inv_h = g.step.y;
+    let inv_h = g.inv_h;
     let k = counts.substeps;
     for (var m = 0u; m < k; m++) {
         for (var i = lid; i < n; i += WG_SIZE) {
@@ -194,7 +194,7 @@ fn elements_pass(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_wor
     let p = lines[l];
     let i = le - info.elem_offset;
     let a = r * counts.nodes_per_realization + info.node_offset + i;
-    let inv_h = globals.step.y;
+    let inv_h = globals.inv_h;
     let d = eref.xyz + nodes[2u * (a + 1u)].xyz - nodes[2u * a].xyz;
     var st = elems[2u * ge].xy;
     elems[2u * ge + 1u] = element_force(p, d, nodes[2u * a + 1u].xyz * inv_h, nodes[2u * (a + 1u) + 1u].xyz * inv_h, &st);
@@ -253,23 +253,23 @@ fn end_forces(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgr
     let nb = slot.nb;
     let eb = slot.eb;
     let er = slot.er;
-    let inv_h = g.step.y;
+    let inv_h = g.inv_h;
     // Top element (copy of its state: evaluating must not advance it).
     let dn = nodes[2u * (nb + n)].xyz;
     let vn = nodes[2u * (nb + n) + 1u].xyz * inv_h;
     let d_top = refs[er + n - 1u].xyz + dn - nodes[2u * (nb + n - 1u)].xyz;
     var st_top = elems[2u * (eb + n - 1u)].xy;
     let top = element_force(p, d_top, nodes[2u * (nb + n - 1u) + 1u].xyz * inv_h, vn, &st_top);
-    let top_tension = select(real(0.0), max(st_top.x, 0.0) * p.axial.w, st_top.y > p.axial.x);
+    let top_tension = select(real(0.0), max(st_top.x, 0.0) * p.area, st_top.y > p.l0);
     let node_ref = refs[info.node_offset + n];
     let gap = node_ref.z + dn.z;
-    let pos = vec3<real>(node_ref.x + dn.x, node_ref.y + dn.y, gap + g.seabed_z.x);
+    let pos = vec3<real>(node_ref.x + dn.x, node_ref.y + dn.y, gap + g.seabed_z);
     let w = node_water(g, nb + n, pos);
     let c = morison_share(p);
     var f = -(top.xyz * top.w);
     f = f + drag_share(w.velocity - vn, top.xyz, c) + fluid_inertia_share(w.acceleration, top.xyz, c);
-    f.z = f.z - 0.5 * p.mass.w * p.axial.x;
-    f = f + seabed_force(gap, vn, p.extra.y, seabed_params(g));
+    f.z = f.z - 0.5 * p.wet_weight * p.l0;
+    f = f + seabed_force(gap, vn, p.contact_area_share, seabed_params(g));
     // Bottom element.
     let d_bot = refs[er].xyz + nodes[2u * (nb + 1u)].xyz - nodes[2u * nb].xyz;
     var st_bot = elems[2u * eb].xy;
@@ -293,10 +293,10 @@ fn kinematics_pass(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_w
     if (counts.kin_held == 2u) {
         d = vec3<real>(0.0, 0.0, 0.0);
     }
-    let pos = vec3<real>(node_ref.x + d.x, node_ref.y + d.y, node_ref.z + d.z + globals.seabed_z.x);
+    let pos = vec3<real>(node_ref.x + d.x, node_ref.y + d.y, node_ref.z + d.z + globals.seabed_z);
     let r = counts.first_realization + gn / counts.nodes_per_realization;
     let base = r * counts.sea_per_realization * (counts.wave_count + 1u);
-    let w = airy_at(pos, counts.wave_count, base, globals.waves.xy);
+    let w = airy_at(pos, counts.wave_count, base, vec2<real>(globals.wave_dt, globals.wave_t));
     kin[2u * gn] = vec4<real>(w.velocity + globals.current.xyz, 0.0);
     kin[2u * gn + 1u] = vec4<real>(w.acceleration, 0.0);
 }

@@ -2,10 +2,10 @@
 // WGSL term is tested against its CPU twin (tests/gpu_terms.rs). Inputs and outputs are vec4
 // records, IN_STRIDE and OUT_STRIDE per case, laid out as documented per entry point.
 
-@group(0) @binding(0) var<uniform> globals: Globals;
-@group(0) @binding(2) var<uniform> lines: array<LineReal, MAX_LINES>;
-@group(0) @binding(10) var<storage, read> test_in: array<vec4<real>>;
-@group(0) @binding(11) var<storage, read_write> test_out: array<vec4<real>>;
+@group(0) @binding(B_GLOBALS) var<uniform> globals: Globals;
+@group(0) @binding(B_LINES) var<uniform> lines: array<LineReal, MAX_LINES>;
+@group(0) @binding(B_TEST_IN) var<storage, read> test_in: array<vec4<real>>;
+@group(0) @binding(B_TEST_OUT) var<storage, read_write> test_out: array<vec4<real>>;
 
 struct TestCounts {
     cases: u32,
@@ -13,8 +13,8 @@ struct TestCounts {
     _pad1: u32,
     _pad2: u32,
 }
-@group(0) @binding(12) var<uniform> test_counts: TestCounts;
-@group(0) @binding(13) var<storage, read> wave_components: array<vec4<real>>;
+@group(0) @binding(B_TEST_COUNTS) var<uniform> test_counts: TestCounts;
+@group(0) @binding(B_WAVE_COMPONENTS) var<storage, read> wave_components: array<vec4<real>>;
 
 // in: position, (count, base, t - t_epoch, t), unused -> out: velocity, acceleration,
 // (sin, cos, exp) of in[3].xyz's x, y

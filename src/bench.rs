@@ -3,13 +3,13 @@
 //! the CPU (per thread count) and the GPU (per precision), side by side in one run, with the GPU's
 //! time split into upload, stepping, readback and host work.
 
-use crate::backend::LineBackend;
-use crate::case::spec::BackendChoice;
+use crate::backend::{BackendChoice, LineBackend};
 use crate::case::Case;
+use crate::drive::factory::{cpu_backend, gpu_backend, Water};
+use crate::drive::{fairleads, initial_statics};
 use crate::gpu::backend::{GpuOptions, GpuTimings, Kernel};
 use crate::gpu::{GpuContext, Precision};
 use crate::motion::Pose;
-use crate::run::{cpu_backend, fairleads, gpu_backend, initial_statics};
 use crate::vec3::V3;
 use crate::Error;
 use serde::Serialize;
@@ -159,12 +159,12 @@ pub fn sweep(case: &Case, plan: &BenchPlan) -> Result<Vec<BenchRow>, Error> {
             for &r in &plan.realizations {
                 let (steps, wall) = pool.install(|| {
                     best(plan.repeat, || {
-                        let mut b = cpu_backend(case, &st, r);
-                        measure(case, &mut b, plan.length)
+                        let mut b = cpu_backend(case, &st, r, Water::of(case))?;
+                        measure(case, b.as_mut(), plan.length)
                     })
                 })?;
-                let b = pool.install(|| cpu_backend(case, &st, r));
-                rows.push(row(case, &b, "f64", "-", t, steps, wall));
+                let b = pool.install(|| cpu_backend(case, &st, r, Water::of(case)))?;
+                rows.push(row(case, b.as_ref(), "f64", "-", t, steps, wall));
             }
         }
     }
@@ -183,7 +183,7 @@ pub fn sweep(case: &Case, plan: &BenchPlan) -> Result<Vec<BenchRow>, Error> {
                         profile,
                         ..Default::default()
                     };
-                    gpu_backend(case, &st, r, ctx.clone(), opts)
+                    gpu_backend(case, &st, r, Water::of(case), ctx.clone(), opts)
                 };
                 let (steps, wall) = best(plan.repeat, || {
                     let mut b = make(false)?;
@@ -293,17 +293,14 @@ pub fn ensemble_sweep(
                 };
                 let doc = crate::ensemble::run(case, &sets, &opts);
                 let _ = std::fs::remove_dir_all(&scratch);
-                let doc = doc?;
-                let run = &doc["run"];
+                let run = doc?.run;
                 rows.push(EnsembleBenchRow {
-                    backend: run["backend"].as_str().unwrap_or("").to_string(),
-                    precision: run["precision"].as_str().unwrap_or("").to_string(),
+                    backend: run.backend.unwrap_or_default(),
+                    precision: run.precision.unwrap_or_default(),
                     realizations: n,
                     simulated_seconds_each: duration,
-                    wall_seconds: run["wall_seconds"].as_f64().unwrap_or(f64::NAN),
-                    realization_seconds_per_wall_second: run["realization_seconds_per_wall_second"]
-                        .as_f64()
-                        .unwrap_or(f64::NAN),
+                    wall_seconds: run.wall_seconds,
+                    realization_seconds_per_wall_second: run.realization_seconds_per_wall_second,
                     gpu_over_cpu: None,
                 });
             }

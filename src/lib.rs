@@ -19,7 +19,7 @@
 pub mod backend;
 pub mod bench;
 pub mod case;
-pub mod coupled;
+pub mod drive;
 pub mod ensemble;
 pub mod error;
 pub mod gpu;
@@ -30,7 +30,6 @@ pub mod output;
 pub mod physics;
 pub mod platform;
 pub mod plot;
-pub mod run;
 pub mod statics;
 pub mod stats;
 pub mod vec3;

@@ -3,13 +3,15 @@
 use anyhow::{bail, Context, Result};
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
+use vfmoor::backend::BackendChoice;
 use vfmoor::bench::{BenchLength, BenchPlan};
-use vfmoor::case::spec::BackendChoice;
 use vfmoor::case::Case;
+use vfmoor::drive::{run, RunOptions};
+use vfmoor::ensemble::summary::GumbelFits;
+use vfmoor::ensemble::EnsembleDoc;
 use vfmoor::gpu::backend::Kernel;
 use vfmoor::gpu::Precision;
 use vfmoor::motion::Pose;
-use vfmoor::run::{run, RunOptions};
 
 #[derive(Parser)]
 #[command(name = "vfmoor", version, about = "VFIFE mooring-line dynamics for floating offshore wind turbines", long_about = None)]
@@ -199,40 +201,37 @@ fn parse_offset(s: &str) -> Result<[f64; 6]> {
 
 /// The headline of an ensemble: realizations, throughput, and per fairlead the most probable
 /// maximum and the damage per hour.
-fn print_ensemble(doc: &serde_json::Value, out: &std::path::Path) {
-    let r = &doc["realizations"];
-    let run = &doc["run"];
+fn print_ensemble(doc: &EnsembleDoc, out: &std::path::Path) {
+    let st = &doc.statistics;
+    let r = &st.realizations;
+    let opt = |v: Option<usize>| v.map(|x| x.to_string()).unwrap_or_else(|| "null".into());
     println!(
         "realizations {}..{}: {} completed, {} failed; {:.1} realization-seconds per wall second ({})",
-        r["first"],
-        r["last"],
-        r["completed"],
-        r["failed"],
-        run["realization_seconds_per_wall_second"].as_f64().unwrap_or(0.0),
-        run["backend"].as_str().unwrap_or("merged shards")
+        opt(r.first),
+        opt(r.last),
+        r.completed,
+        r.failed,
+        doc.run.realization_seconds_per_wall_second,
+        doc.run.backend.as_deref().unwrap_or("merged shards")
     );
-    if let Some(h) = doc["hs"]["mean"].as_f64() {
+    if let Some(h) = &st.hs {
         println!(
-            "  Hs from WaveElev: mean {h:.3} m over {} realizations",
-            doc["hs"]["realizations"]
+            "  Hs from WaveElev: mean {:.3} m over {} realizations",
+            h.mean, h.realizations
         );
     }
-    for (name, m) in doc["maxima"]
-        .as_object()
-        .into_iter()
-        .flatten()
-        .filter(|(n, _)| n.starts_with("FairTen"))
-    {
-        let g = &m["gumbel"]["max_likelihood"];
-        let d = doc["fatigue"][name]["mean_damage_per_hour"]
-            .as_f64()
-            .unwrap_or(f64::NAN);
+    for (name, m) in st.maxima.iter().filter(|(n, _)| n.starts_with("FairTen")) {
+        let (mpm, p90) = match &m.gumbel {
+            GumbelFits::Fitted { max_likelihood: g, .. } => (g.most_probable_maximum, g.p90),
+            GumbelFits::NoFit { .. } => (f64::NAN, f64::NAN),
+        };
+        let d = st.fatigue.get(name).map_or(f64::NAN, |f| f.mean_damage_per_hour);
         println!(
             "  {name}: {} maxima, mean {:.1} kN; Gumbel (ML) most probable {:.1} kN, p90 {:.1} kN; damage {:.3e} per hour",
-            m["samples"],
-            m["mean"].as_f64().unwrap_or(f64::NAN) / 1e3,
-            g["most_probable_maximum"].as_f64().unwrap_or(f64::NAN) / 1e3,
-            g["p90"].as_f64().unwrap_or(f64::NAN) / 1e3,
+            m.samples,
+            m.mean / 1e3,
+            mpm / 1e3,
+            p90 / 1e3,
             d
         );
     }
@@ -286,30 +285,24 @@ fn real_main() -> Result<()> {
                 precision,
             };
             let rep = run(&c, &opts)?;
-            let r = &rep.summary["run"];
+            let r = &rep.summary.run;
             println!(
                 "{}: {} s simulated in {:.2} s ({:.0}x real time, {:.3e} node-steps/s, {}, mooring step {:.4} ms x {} per coupling step)",
                 case.display(),
-                r["simulated_seconds"],
-                r["wall_seconds"].as_f64().unwrap_or(0.0),
-                r["real_time_factor"].as_f64().unwrap_or(0.0),
-                r["node_steps_per_second"].as_f64().unwrap_or(0.0),
-                r["backend"].as_str().unwrap_or(""),
-                1e3 * r["mooring_dt"].as_f64().unwrap_or(0.0),
-                r["substeps"]
+                serde_json::json!(r.simulated_seconds),
+                r.wall_seconds,
+                r.real_time_factor,
+                r.node_steps_per_second,
+                r.backend,
+                1e3 * r.mooring_dt,
+                r.substeps
             );
-            for (name, s) in rep.summary["channels"]
-                .as_object()
-                .into_iter()
-                .flatten()
-                .filter(|(n, _)| n.starts_with("FairTen"))
-            {
-                let kn = |k: &str| s[k].as_f64().unwrap_or(0.0) / 1e3;
+            for (name, s) in rep.summary.channels.iter().filter(|(n, _)| n.starts_with("FairTen")) {
                 println!(
                     "  {name}: min {:.1} kN, max {:.1} kN, mean {:.1} kN",
-                    kn("min"),
-                    kn("max"),
-                    kn("mean")
+                    s.min / 1e3,
+                    s.max / 1e3,
+                    s.mean / 1e3
                 );
             }
             println!(

@@ -3,7 +3,7 @@
 //! atomically (temporary file, then rename).
 
 use crate::Error;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::fs::File;
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -30,8 +30,11 @@ impl Default for RunningStats {
     }
 }
 
+/// Statistics per channel name, in column order.
+pub type ChannelMap = indexmap::IndexMap<String, ChannelStats>;
+
 /// Final statistics of a channel (population standard deviation).
-#[derive(Clone, Copy, Debug, Serialize, PartialEq)]
+#[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq)]
 pub struct ChannelStats {
     pub min: f64,
     pub max: f64,
@@ -61,22 +64,6 @@ impl RunningStats {
             std: (self.m2 / self.n as f64).sqrt(),
         })
     }
-}
-
-/// Channel names of a run with `n_lines` lines, in CSV column order (after `time`).
-pub fn channel_names(n_lines: usize) -> Vec<String> {
-    let mut c = Vec::new();
-    c.extend((1..=n_lines).map(|i| format!("FairTen{i}")));
-    c.extend((1..=n_lines).map(|i| format!("AnchTen{i}")));
-    for i in 1..=n_lines {
-        c.extend(["FairFx", "FairFy", "FairFz"].iter().map(|n| format!("{n}{i}")));
-    }
-    c.extend(
-        ["PtfmSurge", "PtfmSway", "PtfmHeave", "PtfmRoll", "PtfmPitch", "PtfmYaw"]
-            .iter()
-            .map(|s| s.to_string()),
-    );
-    c
 }
 
 /// The time-series CSV and the statistics of every channel over the record and from `stats_from`.
@@ -131,16 +118,14 @@ impl SeriesWriter {
         Ok(())
     }
 
-    /// `{NAME: {min, max, mean, std}}` for the full record and for the steady window.
-    pub fn stats_json(&self) -> (serde_json::Value, serde_json::Value) {
+    /// Statistics of every channel over the full record and over the steady window.
+    pub fn stats(&self) -> (ChannelMap, ChannelMap) {
         let map = |s: &[RunningStats]| {
-            let mut m = serde_json::Map::new();
-            for (n, st) in self.names.iter().zip(s) {
-                if let Some(c) = st.finish() {
-                    m.insert(n.clone(), serde_json::to_value(c).unwrap_or_default());
-                }
-            }
-            serde_json::Value::Object(m)
+            self.names
+                .iter()
+                .zip(s)
+                .filter_map(|(n, st)| st.finish().map(|c| (n.clone(), c)))
+                .collect()
         };
         (map(&self.full), map(&self.steady))
     }
@@ -152,6 +137,18 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), Error> {
     let tmp = path.with_extension("tmp");
     std::fs::write(&tmp, bytes).map_err(|e| Error::io(&tmp, e))?;
     std::fs::rename(&tmp, path).map_err(|e| Error::io(path, e))
+}
+
+/// Reads an `f64` that may have been written as `null` (JSON has no NaN or infinity, and
+/// serde_json writes them as `null`): `null` reads back as NaN. For `deserialize_with`.
+pub fn f64_or_nan<'de, D: serde::Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+    Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
+}
+
+/// As [`f64_or_nan`] for a pair.
+pub fn pair_or_nan<'de, D: serde::Deserializer<'de>>(d: D) -> Result<[f64; 2], D::Error> {
+    let [a, b] = <[Option<f64>; 2]>::deserialize(d)?;
+    Ok([a.unwrap_or(f64::NAN), b.unwrap_or(f64::NAN)])
 }
 
 #[cfg(test)]

@@ -14,7 +14,7 @@ use crate::physics::internal_force::resolve_axial_damping;
 use crate::physics::seabed::SeabedParams;
 use crate::vec3::V3;
 use crate::Error;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Dynamic relaxation settings.
 #[derive(Clone, Copy, Debug)]
@@ -38,7 +38,7 @@ impl Default for StaticsOptions {
 pub const RELAXATION_AXIAL_DAMPING: f64 = 0.5;
 
 /// Static result of one line.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 pub struct LineStatics {
     /// The line's pull on the platform at the fairlead [N], global.
     pub fairlead_force: [f64; 3],

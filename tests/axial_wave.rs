@@ -46,14 +46,14 @@ fn first_axial_mode_frequency() {
     let mut b = CpuBackend::new(case.system.clone(), state, case.water, h, substeps);
     let mid = n / 2;
     let rest = anchor + dir * (seg * mid as f64);
-    let mut prev = (b.positions(0)[mid] - rest).dot(dir);
+    let mut prev = (b.positions(0).unwrap()[mid] - rest).dot(dir);
     let mut crossings = vec![];
     let t_end = 20.0 * 2.0 * std::f64::consts::PI / w1;
     let mut t = 0.0;
     while t < t_end {
         b.step(t, &[fair], &[fair]).unwrap();
         t += case.dt;
-        let u = (b.positions(0)[mid] - rest).dot(dir);
+        let u = (b.positions(0).unwrap()[mid] - rest).dot(dir);
         if prev > 0.0 && u <= 0.0 {
             // Linear interpolation of the downward zero crossing.
             crossings.push(t - case.dt * u / (u - prev));

@@ -202,12 +202,12 @@ fn motion_table_reproduces_the_sinusoid() {
     let sets = ["simulation.duration=20".to_string()];
     let a = vfmoor::case::Case::load(&case_path, &sets).unwrap();
     let b = case("oc3_mooring.toml", &["simulation.duration=20"]);
-    let opts = |d: &str| vfmoor::run::RunOptions {
-        backend: Some(vfmoor::case::spec::BackendChoice::Cpu),
-        ..vfmoor::run::RunOptions::new(dir.path().join(d), 0.0)
+    let opts = |d: &str| vfmoor::drive::RunOptions {
+        backend: Some(vfmoor::backend::BackendChoice::Cpu),
+        ..vfmoor::drive::RunOptions::new(dir.path().join(d), 0.0)
     };
-    let ra = vfmoor::run::run(&a, &opts("a")).unwrap();
-    let rb = vfmoor::run::run(&b, &opts("b")).unwrap();
+    let ra = vfmoor::drive::run(&a, &opts("a")).unwrap();
+    let rb = vfmoor::drive::run(&b, &opts("b")).unwrap();
     let ta = std::fs::read_to_string(ra.timeseries).unwrap();
     let tb = std::fs::read_to_string(rb.timeseries).unwrap();
     let mut worst: f64 = 0.0;

@@ -5,11 +5,11 @@
 mod common;
 use common::*;
 use nalgebra::{Matrix3, Vector3, Vector6};
-use vfmoor::case::spec::BackendChoice;
+use vfmoor::backend::BackendChoice;
 use vfmoor::case::Case;
+use vfmoor::drive::{run, RunOptions};
 use vfmoor::motion::Pose;
 use vfmoor::platform::kinematics::t_gb;
-use vfmoor::run::{run, RunOptions};
 
 /// Runs a case and returns (header, rows) of its time series.
 fn series(case: &Case) -> (Vec<String>, Vec<Vec<f64>>) {

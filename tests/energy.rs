@@ -73,7 +73,7 @@ fn hanging_line_conserves_energy_over_100_swings() {
     let fair_v = V3::from_array(fair);
     // Drive the loop by hand to keep x^{n-1}, x^n, x^{n+1} for the centred kinetic energy.
     let mut x_old = b.state().x_prev.clone();
-    let mut x_cur = b.positions(0);
+    let mut x_cur = b.positions(0).unwrap();
     let centred = |x_old: &[V3], x_cur: &[V3], x_new: &[V3]| {
         let mut ke = 0.0;
         for j in 1..n {
@@ -91,7 +91,7 @@ fn hanging_line_conserves_energy_over_100_swings() {
     while t < 1200.0 {
         b.step(t, &[fair_v], &[fair_v]).unwrap();
         t += h;
-        let x_new = b.positions(0);
+        let x_new = b.positions(0).unwrap();
         let e = centred(&x_old, &x_cur, &x_new);
         e0.get_or_insert(e);
         e_min = e_min.min(e);

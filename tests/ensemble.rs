@@ -7,9 +7,9 @@ mod common;
 use common::{gpu, root};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
-use vfmoor::case::spec::BackendChoice;
+use vfmoor::backend::BackendChoice;
 use vfmoor::ensemble::record::{Accumulator, Record};
-use vfmoor::ensemble::{merge, read_records, run, Ensemble, EnsembleOptions};
+use vfmoor::ensemble::{merge, read_records, run, Ensemble, EnsembleDoc, EnsembleOptions};
 use vfmoor::gpu::Precision;
 use vfmoor::stats::fatigue::TnCurve;
 
@@ -34,8 +34,8 @@ fn opts(dir: &Path, first: usize, count: usize) -> EnsembleOptions {
 
 /// ensemble.json without what differs between runs of the same ensemble (wall time, backend
 /// threads, shard list).
-fn stats_of(doc: &Value) -> Value {
-    let mut d = doc.clone();
+fn stats_of(doc: &EnsembleDoc) -> Value {
+    let mut d = serde_json::to_value(doc).unwrap();
     d.as_object_mut().unwrap().remove("run");
     d
 }
@@ -60,13 +60,19 @@ fn a_realization_in_an_ensemble_equals_the_same_realization_run_alone() {
     let mut alone_sets = sets.clone();
     alone_sets.push(format!("waves.seed={}", rec.seed));
     let case = vfmoor::case::Case::load(&lc3(), &alone_sets).unwrap();
-    let mut o = vfmoor::run::RunOptions::new(tmp.path().join("alone"), 30.0);
+    let mut o = vfmoor::drive::RunOptions::new(tmp.path().join("alone"), 30.0);
     o.backend = Some(BackendChoice::Cpu);
-    let rep = vfmoor::run::run(&case, &o).unwrap();
-    let steady = &rep.summary["steady"];
+    let rep = vfmoor::drive::run(&case, &o).unwrap();
+    let steady = &rep.summary.steady;
     for c in &rec.channels {
-        for (k, v) in [("max", c.max), ("min", c.min), ("mean", c.mean), ("std", c.std)] {
-            assert_eq!(steady[&c.name][k].as_f64().unwrap(), v, "{} {k}", c.name);
+        let s = &steady[&c.name];
+        for (k, got, v) in [
+            ("max", s.max, c.max),
+            ("min", s.min, c.min),
+            ("mean", s.mean, c.mean),
+            ("std", s.std, c.std),
+        ] {
+            assert_eq!(got, v, "{} {k}", c.name);
         }
     }
     // And the seed is the documented one: SplitMix64 of the case seed (1), output 2, >> 1.
@@ -141,10 +147,10 @@ fn shards_merge_into_the_single_run_and_a_killed_run_resumes_to_it() {
     let mut o = opts(&single, 0, 5);
     o.keep_series = vec![1];
     let doc = run(&lc3(), &sets, &o).unwrap();
-    assert_eq!(doc["realizations"]["completed"], 5);
+    assert_eq!(doc.statistics.realizations.completed, 5);
     // 13 whole 20 s windows in the 270 s record of each realization (the last 10 s are not one).
-    assert_eq!(doc["maxima"]["FairTen1"]["samples"], 65);
-    assert_eq!(doc["window_seconds"], 20.0);
+    assert_eq!(doc.statistics.maxima["FairTen1"].samples, 65);
+    assert_eq!(doc.statistics.window_seconds, 20.0);
     for p in [
         "plots/tension_series.png",
         "plots/maxima_histogram.png",
@@ -221,7 +227,7 @@ fn shards_merge_into_the_single_run_and_a_killed_run_resumes_to_it() {
     or.resume = true;
     or.keep_series = vec![1];
     let r = run(&lc3(), &sets, &or).unwrap();
-    assert_eq!(r["run"]["realizations_resumed"], before as u64);
+    assert_eq!(r.run.realizations_resumed, Some(before));
     assert_eq!(
         read(&killed.join("realizations.csv")),
         read(&single.join("realizations.csv"))
@@ -256,8 +262,8 @@ fn a_failed_realization_is_recorded_and_the_others_finish() {
             "{why}"
         );
     }
-    assert_eq!(doc["realizations"]["failed"], failed.len() as u64);
-    assert_eq!(doc["realizations"]["completed"], (4 - failed.len()) as u64);
+    assert_eq!(doc.statistics.realizations.failed, failed.len());
+    assert_eq!(doc.statistics.realizations.completed, 4 - failed.len());
     assert!(recs.iter().filter(|r| r.completed()).all(|r| r.inputs[0].value == 6.0));
 }
 
@@ -277,7 +283,7 @@ fn three_hour_jonswap_realizations_average_the_target_hs() {
     let mut hs = vec![];
     for i in 0..12 {
         let m = ens.member(i).unwrap();
-        let w = &m.case.coupled.as_ref().unwrap().waves;
+        let w = &m.coupled.waves;
         let mut acc = Accumulator::new(&names, 20.0, 10800.0, TnCurve::studless_chain(0.0625), 1e4);
         for k in 0..=(10820 * 2) {
             let t = k as f64 * 0.5;

@@ -8,10 +8,11 @@ use std::path::Path;
 use std::sync::Arc;
 use vfmoor::backend::LineBackend;
 use vfmoor::case::Case;
+use vfmoor::drive::factory::{self, Water};
+use vfmoor::drive::{fairleads, initial_statics};
 use vfmoor::gpu::backend::{GpuBackend, GpuOptions, Kernel};
 use vfmoor::gpu::{GpuContext, Precision};
 use vfmoor::motion::Pose;
-use vfmoor::run::{cpu_backend, fairleads, initial_statics};
 use vfmoor::vec3::V3;
 use vfmoor::Error;
 
@@ -61,7 +62,19 @@ fn series(
 }
 
 fn gpu_backend(ctx: &Arc<GpuContext>, case: &Case, r: usize, opts: GpuOptions) -> GpuBackend {
-    vfmoor::run::gpu_backend(case, &initial_statics(case).unwrap(), r, ctx.clone(), opts).unwrap()
+    factory::gpu_backend(
+        case,
+        &initial_statics(case).unwrap(),
+        r,
+        Water::of(case),
+        ctx.clone(),
+        opts,
+    )
+    .unwrap()
+}
+
+fn cpu_backend(case: &Case, st: &vfmoor::statics::Statics, r: usize) -> Box<dyn LineBackend> {
+    factory::cpu_backend(case, st, r, Water::of(case)).unwrap()
 }
 
 fn opts(p: Precision) -> GpuOptions {
@@ -85,7 +98,7 @@ fn case_b_60_s_matches_the_cpu_path() {
     let case = case("oc3_mooring.toml", &[]);
     let st = initial_statics(&case).unwrap();
     let one = |_: usize| 5.0;
-    let cpu = series(&case, &mut cpu_backend(&case, &st, 1), 60.0, &one).unwrap();
+    let cpu = series(&case, cpu_backend(&case, &st, 1).as_mut(), 60.0, &one).unwrap();
     let t_static = st.lines[0].fairlead_tension;
     if ctx.adapter.shader_f64 {
         let g = series(
@@ -149,14 +162,14 @@ fn a_batch_gives_each_realization_its_lone_result() {
     let amp = |i: usize| (i + 1) as f64;
     let batch = series(&case, &mut gpu_backend(&ctx, &case, r, opts(prec)), 10.0, &amp).unwrap();
     let st = initial_statics(&case).unwrap();
-    let cpu_batch = series(&case, &mut cpu_backend(&case, &st, r), 10.0, &amp).unwrap();
+    let cpu_batch = series(&case, cpu_backend(&case, &st, r).as_mut(), 10.0, &amp).unwrap();
     for i in 0..r {
         let alone = series(&case, &mut gpu_backend(&ctx, &case, 1, opts(prec)), 10.0, &|_| amp(i)).unwrap();
         let mine: Vec<Vec<f64>> = batch.iter().map(|row| row[3 * i..3 * i + 3].to_vec()).collect();
         let e = max_rel(&mine, &alone);
         println!("realization {i} (amplitude {} m): batch vs alone {e:.3e}", amp(i));
         assert!(e <= 1e-12, "{e}");
-        let cpu_alone = series(&case, &mut cpu_backend(&case, &st, 1), 10.0, &|_| amp(i)).unwrap();
+        let cpu_alone = series(&case, cpu_backend(&case, &st, 1).as_mut(), 10.0, &|_| amp(i)).unwrap();
         let cpu_mine: Vec<Vec<f64>> = cpu_batch.iter().map(|row| row[3 * i..3 * i + 3].to_vec()).collect();
         assert_eq!(cpu_mine, cpu_alone, "CPU batch differs from CPU alone");
     }
@@ -272,8 +285,8 @@ fn both_kernels_and_chunking_agree() {
     // Positions read back land where the CPU puts them.
     let st = initial_statics(&case).unwrap();
     let mut cpu = cpu_backend(&case, &st, 5);
-    series(&case, &mut cpu, 5.0, &amp).unwrap();
-    let (gp, cp) = (chunked_backend.positions(4), cpu.positions(4));
+    series(&case, cpu.as_mut(), 5.0, &amp).unwrap();
+    let (gp, cp) = (chunked_backend.positions(4).unwrap(), cpu.positions(4).unwrap());
     let worst = gp.iter().zip(&cp).map(|(a, b)| (*a - *b).norm()).fold(0.0, f64::max);
     println!("realization 4 node positions, GPU vs CPU: {worst:.3e} m");
     assert!(worst < if prec == Precision::F64 { 1e-8 } else { 1e-3 });
@@ -312,8 +325,8 @@ fn coupled_lc3_is_the_same_on_the_cpu_and_gpu_mooring_backends() {
     // channel's largest value; f32 (default kinematics): tensions within 0.5 % of the static
     // tension.
     let Some(ctx) = gpu() else { return };
-    use vfmoor::case::spec::BackendChoice;
-    use vfmoor::run::{run, RunOptions};
+    use vfmoor::backend::BackendChoice;
+    use vfmoor::drive::{run, RunOptions};
     for kin in ["undisplaced", "coupling"] {
         let c = case(
             "oc3_lc3.toml",

@@ -6,7 +6,7 @@ mod common;
 use common::*;
 use vfmoor::gpu::terms::{run_term, IN_STRIDE};
 use vfmoor::gpu::Precision;
-use vfmoor::line::{Environment, LineInput, LineParams};
+use vfmoor::line::{Environment, LineGeometry, LineParams, LineType};
 use vfmoor::physics::internal_force::{axial_damping, path_unit, stress_total, StrainMeasure};
 use vfmoor::physics::morison::{add_added_mass_share, drag_share, fluid_inertia_share};
 use vfmoor::physics::seabed::{seabed_force_gap, SeabedParams};
@@ -22,26 +22,25 @@ fn oc3_line() -> LineParams {
         gravity: 9.80665,
         current: V3::ZERO,
     };
-    LineParams::new(
-        &LineInput {
-            type_name: "main".into(),
-            diameter: 0.09,
-            mass_per_length: 77.7066,
-            ea: 384.243e6,
-            axial_damping: -0.8,
-            internal_damping: 0.0,
-            cd_normal: 1.6,
-            cd_tangential: 0.1,
-            ca_normal: 1.0,
-            ca_tangential: 0.2,
-            anchor: V3::new(853.87, 0.0, -320.0),
-            fairlead_body: V3::new(5.2, 0.0, -70.0),
-            length: 902.2,
-            segments: 30,
-            strain: StrainMeasure::Engineering,
-        },
-        &env,
-    )
+    let t = LineType {
+        name: "main".into(),
+        diameter: 0.09,
+        mass_per_length: 77.7066,
+        ea: 384.243e6,
+        axial_damping: -0.8,
+        internal_damping: 0.0,
+        cd_normal: 1.6,
+        cd_tangential: 0.1,
+        ca_normal: 1.0,
+        ca_tangential: 0.2,
+    };
+    let g = LineGeometry {
+        anchor: V3::new(853.87, 0.0, -320.0),
+        fairlead_body: V3::new(5.2, 0.0, -70.0),
+        length: 902.2,
+        segments: 30,
+    };
+    LineParams::new(&t, &g, StrainMeasure::Engineering, &env)
 }
 
 fn seabed() -> SeabedParams {

@@ -6,8 +6,8 @@
 
 mod common;
 use common::*;
-use vfmoor::case::spec::BackendChoice;
-use vfmoor::run::{run, RunOptions};
+use vfmoor::backend::BackendChoice;
+use vfmoor::drive::{run, RunOptions};
 
 fn read_csv(path: &std::path::Path) -> (Vec<String>, Vec<Vec<f64>>) {
     let text = std::fs::read_to_string(path).unwrap();
@@ -65,8 +65,8 @@ fn case_b_matches_moordyn() {
         assert!(rms < 0.05 * sb[3]);
     }
     // The summary's steady statistics are those of the same window.
-    let s = &rep.summary["steady"]["FairTen1"];
+    let s = &rep.summary.steady["FairTen1"];
     let c = oh.iter().position(|h| h == "FairTen1").unwrap();
     let a: Vec<f64> = ours.iter().filter(|r| r[0] >= 50.0 - 1e-9).map(|r| r[c]).collect();
-    assert!((s["mean"].as_f64().unwrap() - stats(&a)[2]).abs() < 1e-6 * stats(&a)[2]);
+    assert!((s.mean - stats(&a)[2]).abs() < 1e-6 * stats(&a)[2]);
 }

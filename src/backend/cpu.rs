@@ -241,8 +241,8 @@ impl<W: WaterKinematics> LineBackend for CpuBackend<W> {
         self.kinematics_seconds
     }
 
-    fn positions(&self, realization: usize) -> Vec<V3> {
+    fn positions(&self, realization: usize) -> Result<Vec<V3>, Error> {
         let n = self.sys.nodes_per_realization();
-        self.state.x[realization * n..(realization + 1) * n].to_vec()
+        Ok(self.state.x[realization * n..(realization + 1) * n].to_vec())
     }
 }

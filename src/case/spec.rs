@@ -1,8 +1,11 @@
 //! The case file as written (TOML, serde): every key with its unit and default. Unknown keys are
 //! rejected. The names are a contract with users' scripts; add keys, never rename them.
 
+use crate::backend::{BackendChoice, FairleadPath, KinematicsRefresh};
 use crate::gpu::Precision;
+pub use crate::line::LineType as LineTypeSpec;
 use crate::physics::internal_force::StrainMeasure;
+use crate::platform::model::WaveKinematics;
 use serde::{Deserialize, Deserializer, Serialize};
 
 /// A whole case file.
@@ -147,20 +150,6 @@ pub struct PlatformSpec {
     /// Where the Morison strips see the waves. Default `"undisplaced"`.
     #[serde(default)]
     pub wave_kinematics: WaveKinematics,
-}
-
-/// See [`PlatformSpec::wave_kinematics`].
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum WaveKinematics {
-    /// At each strip's position at rest: first-order consistent with linear (Airy) waves, as
-    /// OpenFAST HydroDyn's default (WaveDisp = 0).
-    #[default]
-    Undisplaced,
-    /// At each strip's displaced position. This adds part of the second-order loads (the
-    /// displacement times the kinematics' gradient, which has a mean: a drift) without the
-    /// others (free surface, convective acceleration, second-order potential).
-    Displaced,
 }
 
 /// `[[platform.morison]]`: a section of the spar, cut into strips.
@@ -310,51 +299,6 @@ pub struct SimulationSpec {
     pub fairlead_path: FairleadPath,
 }
 
-/// See [`SimulationSpec::fairlead_path`].
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum FairleadPath {
-    #[default]
-    Straight,
-    Parabolic,
-}
-
-/// See [`SimulationSpec::kinematics`].
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum KinematicsRefresh {
-    /// Once per coupling step at the nodes' positions then, held over its substeps.
-    Coupling,
-    /// At every mooring step at the nodes' positions (CPU only).
-    Substep,
-    /// Once per coupling step at each node's static position (first-order consistent, as the
-    /// platform's undisplaced strips), held over its substeps.
-    #[default]
-    Undisplaced,
-}
-
-/// Which line backend runs a case.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum BackendChoice {
-    #[default]
-    Auto,
-    Cpu,
-    Gpu,
-}
-
-impl std::str::FromStr for BackendChoice {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, String> {
-        match s {
-            "auto" => Ok(BackendChoice::Auto),
-            "cpu" => Ok(BackendChoice::Cpu),
-            "gpu" => Ok(BackendChoice::Gpu),
-            _ => Err(format!("`{s}` is not a backend: use auto, cpu or gpu")),
-        }
-    }
-}
-
 fn default_dt() -> f64 {
     0.01
 }
@@ -460,49 +404,6 @@ fn default_cb() -> f64 {
 }
 fn default_vc() -> f64 {
     1e-3
-}
-
-/// `[[line_types]]`.
-#[derive(Clone, Debug, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
-pub struct LineTypeSpec {
-    /// Name that `lines[].type` refers to. Required.
-    pub name: String,
-    /// Hydrodynamic (volume-equivalent) diameter [m]. Required.
-    pub diameter: f64,
-    /// Dry mass per unit length [kg/m]. Required.
-    pub mass_per_length: f64,
-    /// Axial stiffness EA [N]. Required.
-    pub ea: f64,
-    /// Axial strain-rate damping BA [N s]; negative = fraction of a segment's critical damping
-    /// (MoorDyn's convention). Default 0.
-    #[serde(default)]
-    pub axial_damping: f64,
-    /// VFIFE mass-proportional damping xi [1/s]. Default 0.
-    #[serde(default)]
-    pub internal_damping: f64,
-    /// Normal drag coefficient [-] on the diameter. Default 1.6.
-    #[serde(default = "default_cdn")]
-    pub cd_normal: f64,
-    /// Tangential drag coefficient [-] on the surface pi d. Default 0.1.
-    #[serde(default = "default_cdt")]
-    pub cd_tangential: f64,
-    /// Normal added-mass coefficient [-]. Default 1.0.
-    #[serde(default = "default_can")]
-    pub ca_normal: f64,
-    /// Tangential added-mass coefficient [-]. Default 0.
-    #[serde(default)]
-    pub ca_tangential: f64,
-}
-
-fn default_cdn() -> f64 {
-    1.6
-}
-fn default_cdt() -> f64 {
-    0.1
-}
-fn default_can() -> f64 {
-    1.0
 }
 
 /// `[[lines]]`.

@@ -2,25 +2,23 @@
 //! record it leaves on disk (`DIR/realizations/r000017.json`), from which every ensemble output
 //! is made. Nothing here keeps a time series.
 
-use crate::output::RunningStats;
+pub use crate::case::Input;
+use crate::output::{f64_or_nan, RunningStats};
 use crate::stats::fatigue::TnCurve;
 use crate::stats::rainflow::{Cycle, Rainflow};
 use serde::{Deserialize, Serialize};
-
-/// A drawn input of a realization.
-#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
-pub struct Input {
-    pub key: String,
-    pub value: f64,
-}
 
 /// Statistics of one channel over the record after `stats_from`.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 pub struct ChannelRecord {
     pub name: String,
+    #[serde(deserialize_with = "f64_or_nan")]
     pub min: f64,
+    #[serde(deserialize_with = "f64_or_nan")]
     pub max: f64,
+    #[serde(deserialize_with = "f64_or_nan")]
     pub mean: f64,
+    #[serde(deserialize_with = "f64_or_nan")]
     pub std: f64,
     /// The maximum of each whole extreme-value window, in time order.
     pub window_maxima: Vec<f64>,
@@ -79,7 +77,7 @@ struct FatigueAcc {
 }
 
 fn add_cycle(acc_damage: &mut f64, acc_cycles: &mut f64, hist: &mut Vec<f64>, curve: &TnCurve, bin: f64, c: Cycle) {
-    *acc_damage += c.count * curve.stress_range(c.range).powf(curve.m) / curve.a_d;
+    *acc_damage += curve.cycle_damage(&c);
     *acc_cycles += c.count;
     let i = (c.range / bin) as usize;
     if hist.len() <= i {

@@ -1,9 +1,12 @@
 //! Cross-realization statistics of an ensemble, made from its records alone (so a merge of
-//! shards gives what one run gives): `realizations.csv` and the statistics of `ensemble.json`.
+//! shards gives what one run gives): `realizations.csv` and the statistics of `ensemble.json`,
+//! typed, so that they serialize and deserialize both ways.
 
 use super::record::Record;
+use crate::output::{f64_or_nan, pair_or_nan};
 use crate::stats::gumbel::Gumbel;
-use serde_json::{json, Map, Value};
+use indexmap::IndexMap;
+use serde::{Deserialize, Serialize};
 
 /// Percentile `p` in [0, 1] of sorted data, linear between order statistics (Hyndman-Fan type 7,
 /// the default of numpy and R).
@@ -25,6 +28,74 @@ fn reduced(p: f64) -> f64 {
 /// Standard normal 97.5 % point.
 const Z95: f64 = 1.959_963_984_540_054;
 
+/// A 95 % confidence interval [lo, hi].
+type Interval = [f64; 2];
+
+/// Gumbel fit by the method of moments.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct MomentsFit {
+    #[serde(deserialize_with = "f64_or_nan")]
+    pub mu: f64,
+    #[serde(deserialize_with = "f64_or_nan")]
+    pub beta: f64,
+    /// The mode, mu.
+    #[serde(deserialize_with = "f64_or_nan")]
+    pub most_probable_maximum: f64,
+    #[serde(deserialize_with = "f64_or_nan")]
+    pub p90: f64,
+    #[serde(deserialize_with = "f64_or_nan")]
+    pub p99: f64,
+    pub ci95: MomentsIntervals,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct MomentsIntervals {
+    #[serde(deserialize_with = "pair_or_nan")]
+    pub most_probable_maximum: Interval,
+    #[serde(deserialize_with = "pair_or_nan")]
+    pub p90: Interval,
+    #[serde(deserialize_with = "pair_or_nan")]
+    pub p99: Interval,
+}
+
+/// Gumbel fit by maximum likelihood.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct MlFit {
+    #[serde(deserialize_with = "f64_or_nan")]
+    pub mu: f64,
+    #[serde(deserialize_with = "f64_or_nan")]
+    pub beta: f64,
+    #[serde(deserialize_with = "f64_or_nan")]
+    pub most_probable_maximum: f64,
+    #[serde(deserialize_with = "f64_or_nan")]
+    pub p90: f64,
+    #[serde(deserialize_with = "f64_or_nan")]
+    pub p99: f64,
+    pub ci95: MlIntervals,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct MlIntervals {
+    #[serde(deserialize_with = "pair_or_nan")]
+    pub mu: Interval,
+    #[serde(deserialize_with = "pair_or_nan")]
+    pub beta: Interval,
+    #[serde(deserialize_with = "pair_or_nan")]
+    pub most_probable_maximum: Interval,
+    #[serde(deserialize_with = "pair_or_nan")]
+    pub p90: Interval,
+    #[serde(deserialize_with = "pair_or_nan")]
+    pub p99: Interval,
+}
+
+/// The Gumbel fits of a sample of maxima, or why there are none.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(untagged)]
+pub enum GumbelFits {
+    Fitted { moments: MomentsFit, max_likelihood: MlFit },
+    NoFit { note: String },
+}
+
 /// Gumbel fits of maxima `x` with their most probable maximum (the mode), the 90 % and 99 %
 /// non-exceedance values, and 95 % confidence intervals from the sample size:
 /// - maximum likelihood: the asymptotic covariance of (mu, beta), beta^2 / n [[1.1087, 0.2570],
@@ -32,53 +103,65 @@ const Z95: f64 = 1.959_963_984_540_054;
 ///   delta method for x_p = mu + y_p beta;
 /// - moments: var(x_p) = s^2 / n (1 + 1.1396 K + 1.1000 K^2), K = (x_p - mean) / s (Kite,
 ///   Frequency and Risk Analyses in Hydrology, 1977; the classic Gumbel frequency-factor result).
-pub fn gumbel_fits(x: &[f64]) -> Value {
+pub fn gumbel_fits(x: &[f64]) -> GumbelFits {
     let n = x.len();
     if n < 2 {
-        return json!({"note": "fewer than 2 maxima: no fit"});
+        return GumbelFits::NoFit {
+            note: "fewer than 2 maxima: no fit".into(),
+        };
     }
     let nf = n as f64;
     let mean = x.iter().sum::<f64>() / nf;
     let s = (x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (nf - 1.0)).sqrt();
     if s <= 0.0 {
-        return json!({"note": "all maxima equal: no fit"});
+        return GumbelFits::NoFit {
+            note: "all maxima equal: no fit".into(),
+        };
     }
-    let ci = |v: f64, se: f64| json!([v - Z95 * se, v + Z95 * se]);
+    let ci = |v: f64, se: f64| [v - Z95 * se, v + Z95 * se];
     let mm = Gumbel::moments(x);
-    let mut mom = Map::new();
-    mom.insert("mu".into(), json!(mm.mu));
-    mom.insert("beta".into(), json!(mm.beta));
-    mom.insert("most_probable_maximum".into(), json!(mm.mu));
-    let mut mom_ci = Map::new();
-    for (name, p) in [("most_probable_maximum", (-1.0f64).exp()), ("p90", 0.9), ("p99", 0.99)] {
+    let moments_ci = |p: f64| {
         let xp = mm.quantile(p);
         let k = (xp - mean) / s;
-        let se = (s * s / nf * (1.0 + 1.1396 * k + 1.1 * k * k)).sqrt();
-        if name != "most_probable_maximum" {
-            mom.insert(name.into(), json!(xp));
-        }
-        mom_ci.insert(name.into(), ci(xp, se));
-    }
-    mom.insert("ci95".into(), Value::Object(mom_ci));
+        ci(xp, (s * s / nf * (1.0 + 1.1396 * k + 1.1 * k * k)).sqrt())
+    };
+    let moments = MomentsFit {
+        mu: mm.mu,
+        beta: mm.beta,
+        most_probable_maximum: mm.mu,
+        p90: mm.quantile(0.9),
+        p99: mm.quantile(0.99),
+        ci95: MomentsIntervals {
+            most_probable_maximum: moments_ci((-1.0f64).exp()),
+            p90: moments_ci(0.9),
+            p99: moments_ci(0.99),
+        },
+    };
     let ml = Gumbel::max_likelihood(x);
     let (se_mu, se_beta) = ml.ml_standard_errors(n);
-    let mut mle = Map::new();
-    mle.insert("mu".into(), json!(ml.mu));
-    mle.insert("beta".into(), json!(ml.beta));
-    mle.insert("most_probable_maximum".into(), json!(ml.mu));
-    mle.insert("p90".into(), json!(ml.quantile(0.9)));
-    mle.insert("p99".into(), json!(ml.quantile(0.99)));
-    let mut ml_ci = Map::new();
-    ml_ci.insert("mu".into(), ci(ml.mu, se_mu));
-    ml_ci.insert("beta".into(), ci(ml.beta, se_beta));
-    ml_ci.insert("most_probable_maximum".into(), ci(ml.mu, se_mu));
-    for (name, p) in [("p90", 0.9), ("p99", 0.99)] {
+    let ml_ci = |p: f64| {
         let y = reduced(p);
         let var = ml.beta * ml.beta / nf * (1.1087 + 2.0 * 0.2570 * y + 0.6079 * y * y);
-        ml_ci.insert(name.into(), ci(ml.quantile(p), var.sqrt()));
+        ci(ml.quantile(p), var.sqrt())
+    };
+    let max_likelihood = MlFit {
+        mu: ml.mu,
+        beta: ml.beta,
+        most_probable_maximum: ml.mu,
+        p90: ml.quantile(0.9),
+        p99: ml.quantile(0.99),
+        ci95: MlIntervals {
+            mu: ci(ml.mu, se_mu),
+            beta: ci(ml.beta, se_beta),
+            most_probable_maximum: ci(ml.mu, se_mu),
+            p90: ml_ci(0.9),
+            p99: ml_ci(0.99),
+        },
+    };
+    GumbelFits::Fitted {
+        moments,
+        max_likelihood,
     }
-    mle.insert("ci95".into(), Value::Object(ml_ci));
-    json!({"moments": mom, "max_likelihood": mle})
 }
 
 fn moments(x: &[f64]) -> (f64, f64) {
@@ -92,16 +175,97 @@ fn moments(x: &[f64]) -> (f64, f64) {
     (mean, var.sqrt())
 }
 
+/// A failed realization.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct Failure {
+    pub realization: usize,
+    pub seed: u64,
+    pub reason: Option<String>,
+}
+
+/// The realizations the statistics are made of.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct Realizations {
+    pub first: Option<usize>,
+    pub last: Option<usize>,
+    pub count: usize,
+    pub completed: usize,
+    pub failed: usize,
+    pub failures: Vec<Failure>,
+}
+
+/// The measured significant wave heights.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct HsStats {
+    /// The JONSWAP Hs every realization has, when it is fixed [m].
+    pub target: Option<f64>,
+    #[serde(deserialize_with = "f64_or_nan")]
+    pub mean: f64,
+    #[serde(deserialize_with = "f64_or_nan")]
+    pub std: f64,
+    pub realizations: usize,
+}
+
+/// The window maxima of one channel over all completed realizations.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct Maxima {
+    pub samples: usize,
+    #[serde(deserialize_with = "f64_or_nan")]
+    pub mean: f64,
+    #[serde(deserialize_with = "f64_or_nan")]
+    pub std: f64,
+    #[serde(deserialize_with = "f64_or_nan")]
+    pub min: f64,
+    #[serde(deserialize_with = "f64_or_nan")]
+    pub max: f64,
+    #[serde(deserialize_with = "f64_or_nan")]
+    pub p50: f64,
+    #[serde(deserialize_with = "f64_or_nan")]
+    pub p90: f64,
+    #[serde(deserialize_with = "f64_or_nan")]
+    pub p99: f64,
+    pub gumbel: GumbelFits,
+}
+
+/// Fatigue damage of one fairlead tension over all completed realizations.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct FatigueStats {
+    #[serde(deserialize_with = "f64_or_nan")]
+    pub mean_damage_per_hour: f64,
+    #[serde(deserialize_with = "f64_or_nan")]
+    pub std_damage_per_hour: f64,
+    #[serde(deserialize_with = "f64_or_nan")]
+    pub max_damage_per_hour: f64,
+    #[serde(deserialize_with = "f64_or_nan")]
+    pub mean_damage_per_year: f64,
+    pub record_hours: f64,
+}
+
+/// The statistics of `ensemble.json`.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct Statistics {
+    pub realizations: Realizations,
+    /// Length of the extreme-value window [s].
+    pub window_seconds: f64,
+    pub hs: Option<HsStats>,
+    pub maxima: IndexMap<String, Maxima>,
+    pub fatigue: IndexMap<String, FatigueStats>,
+}
+
 /// Statistics across the completed records (sorted by realization): the maxima of every channel
 /// with their Gumbel fits, the fatigue damage, the wave heights, and the failures.
-pub fn statistics(records: &[Record], window: f64, hs_target: Option<f64>) -> Value {
+pub fn statistics(records: &[Record], window: f64, hs_target: Option<f64>) -> Statistics {
     let done: Vec<&Record> = records.iter().filter(|r| r.completed()).collect();
-    let failures: Vec<Value> = records
+    let failures: Vec<Failure> = records
         .iter()
         .filter(|r| !r.completed())
-        .map(|r| json!({"realization": r.realization, "seed": r.seed, "reason": r.reason}))
+        .map(|r| Failure {
+            realization: r.realization,
+            seed: r.seed,
+            reason: r.reason.clone(),
+        })
         .collect();
-    let mut maxima = Map::new();
+    let mut maxima = IndexMap::new();
     if let Some(first) = done.first() {
         for (c, ch) in first.channels.iter().enumerate() {
             let mut x: Vec<f64> = done
@@ -113,25 +277,25 @@ pub fn statistics(records: &[Record], window: f64, hs_target: Option<f64>) -> Va
                 continue;
             }
             let (mean, std) = moments(&x);
-            let fits = gumbel_fits(&x);
+            let gumbel = gumbel_fits(&x);
             x.sort_by(f64::total_cmp);
             maxima.insert(
                 ch.name.clone(),
-                json!({
-                    "samples": x.len(),
-                    "mean": mean,
-                    "std": std,
-                    "min": x[0],
-                    "max": x[x.len() - 1],
-                    "p50": percentile(&x, 0.5),
-                    "p90": percentile(&x, 0.9),
-                    "p99": percentile(&x, 0.99),
-                    "gumbel": fits,
-                }),
+                Maxima {
+                    samples: x.len(),
+                    mean,
+                    std,
+                    min: x[0],
+                    max: x[x.len() - 1],
+                    p50: percentile(&x, 0.5),
+                    p90: percentile(&x, 0.9),
+                    p99: percentile(&x, 0.99),
+                    gumbel,
+                },
             );
         }
     }
-    let mut fatigue = Map::new();
+    let mut fatigue = IndexMap::new();
     if let Some(first) = done.first() {
         for (i, f) in first.fatigue.iter().enumerate() {
             let d: Vec<f64> = done
@@ -143,37 +307,40 @@ pub fn statistics(records: &[Record], window: f64, hs_target: Option<f64>) -> Va
             let total_hours: f64 = done.iter().map(|r| r.record_seconds / 3600.0).sum();
             fatigue.insert(
                 f.channel.clone(),
-                json!({
-                    "mean_damage_per_hour": mean,
-                    "std_damage_per_hour": std,
-                    "max_damage_per_hour": d.iter().cloned().fold(f64::NEG_INFINITY, f64::max),
-                    "mean_damage_per_year": mean * 8766.0,
-                    "record_hours": total_hours,
-                }),
+                FatigueStats {
+                    mean_damage_per_hour: mean,
+                    std_damage_per_hour: std,
+                    max_damage_per_hour: d.iter().cloned().fold(f64::NEG_INFINITY, f64::max),
+                    mean_damage_per_year: mean * 8766.0,
+                    record_hours: total_hours,
+                },
             );
         }
     }
     let hs: Vec<f64> = done.iter().filter_map(|r| r.hs).collect();
-    let hs_json = if hs.is_empty() {
-        Value::Null
-    } else {
+    let hs = (!hs.is_empty()).then(|| {
         let (mean, std) = moments(&hs);
-        json!({"target": hs_target, "mean": mean, "std": std, "realizations": hs.len()})
-    };
-    json!({
-        "realizations": {
-            "first": records.first().map(|r| r.realization),
-            "last": records.last().map(|r| r.realization),
-            "count": records.len(),
-            "completed": done.len(),
-            "failed": failures.len(),
-            "failures": failures,
+        HsStats {
+            target: hs_target,
+            mean,
+            std,
+            realizations: hs.len(),
+        }
+    });
+    Statistics {
+        realizations: Realizations {
+            first: records.first().map(|r| r.realization),
+            last: records.last().map(|r| r.realization),
+            count: records.len(),
+            completed: done.len(),
+            failed: failures.len(),
+            failures,
         },
-        "window_seconds": window,
-        "hs": hs_json,
-        "maxima": maxima,
-        "fatigue": fatigue,
-    })
+        window_seconds: window,
+        hs,
+        maxima,
+        fatigue,
+    }
 }
 
 /// `realizations.csv`: one row per record, sorted by realization.
@@ -265,9 +432,10 @@ mod tests {
                     mu - beta * (-u.ln()).ln()
                 })
                 .collect();
-            let f = gumbel_fits(&x);
-            let ci = &f["max_likelihood"]["ci95"]["p90"];
-            let (lo, hi) = (ci[0].as_f64().unwrap(), ci[1].as_f64().unwrap());
+            let GumbelFits::Fitted { max_likelihood, .. } = gumbel_fits(&x) else {
+                panic!("no fit")
+            };
+            let [lo, hi] = max_likelihood.ci95.p90;
             hits += (lo <= truth && truth <= hi) as usize;
         }
         let rate = hits as f64 / 400.0;

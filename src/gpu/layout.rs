@@ -4,6 +4,8 @@
 
 use super::Precision;
 use crate::line::LineParams;
+use crate::physics::seabed::SeabedParams;
+use crate::vec3::V3;
 use bytemuck::{Pod, Zeroable};
 
 /// `LineInfo` in common.wgsl.
@@ -55,59 +57,118 @@ const _: () = assert!(std::mem::size_of::<Counts>() == 48);
 const _: () = assert!(std::mem::size_of::<Substep>() == 16);
 const _: () = assert!(std::mem::size_of::<TestCounts>() == 16);
 
+/// The values of `Globals` (common.wgsl), in f64: what every kernel of a coupling step shares.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GlobalValues {
+    /// Uniform current [m/s].
+    pub current: V3,
+    /// Mooring step h [s].
+    pub h: f64,
+    /// Start of the coupling step t0 [s].
+    pub t0: f64,
+    pub seabed: SeabedParams,
+    /// The kinematics' time from the sea's epoch, t_kin - t_epoch [s], and t_kin itself.
+    pub wave_dt: f64,
+    pub wave_t: f64,
+}
+
 macro_rules! real_layouts {
     ($module:ident, $r:ty) => {
         /// Real-valued mirrors in one precision.
         pub mod $module {
+            use super::GlobalValues;
+            use crate::line::LineParams;
             use bytemuck::{Pod, Zeroable};
 
-            /// `LineReal` in common.wgsl.
+            /// `LineReal` in common.wgsl: one line's parameters, named as in [`LineParams`].
             #[repr(C)]
             #[derive(Clone, Copy, Debug, Default, Pod, Zeroable)]
             pub struct LineReal {
-                pub axial: [$r; 4],
-                pub mass: [$r; 4],
-                pub hydro: [$r; 4],
-                pub extra: [$r; 4],
+                pub l0: $r,
+                pub inv_l0: $r,
+                pub e_mod: $r,
+                pub area: $r,
+                pub ba: $r,
+                pub xi: $r,
+                pub node_mass: $r,
+                pub wet_weight: $r,
+                pub drag_normal: $r,
+                pub drag_tangential: $r,
+                pub added_normal: $r,
+                pub added_tangential: $r,
+                pub displaced: $r,
+                pub contact_area_share: $r,
+                pub _pad0: $r,
+                pub _pad1: $r,
             }
 
             /// `Globals` in common.wgsl.
             #[repr(C)]
             #[derive(Clone, Copy, Debug, Default, Pod, Zeroable)]
             pub struct Globals {
-                pub step: [$r; 4],
                 pub current: [$r; 4],
-                pub seabed: [$r; 4],
-                pub seabed_z: [$r; 4],
-                pub waves: [$r; 4],
+                pub h: $r,
+                pub inv_h: $r,
+                pub t0: $r,
+                pub seabed_z: $r,
+                pub seabed_stiffness: $r,
+                pub seabed_damping: $r,
+                pub seabed_friction: $r,
+                pub seabed_friction_velocity: $r,
+                pub wave_dt: $r,
+                pub wave_t: $r,
+                pub _pad0: $r,
+                pub _pad1: $r,
             }
 
             const _: () = assert!(std::mem::size_of::<LineReal>() == 16 * std::mem::size_of::<$r>());
-            const _: () = assert!(std::mem::size_of::<Globals>() == 20 * std::mem::size_of::<$r>());
+            const _: () = assert!(std::mem::size_of::<Globals>() == 16 * std::mem::size_of::<$r>());
 
             pub fn v4(a: [f64; 4]) -> [$r; 4] {
                 [a[0] as $r, a[1] as $r, a[2] as $r, a[3] as $r]
             }
 
             impl LineReal {
-                pub fn from_f64(a: [[f64; 4]; 4]) -> LineReal {
+                pub fn new(p: &LineParams) -> LineReal {
+                    let m = &p.morison;
                     LineReal {
-                        axial: v4(a[0]),
-                        mass: v4(a[1]),
-                        hydro: v4(a[2]),
-                        extra: v4(a[3]),
+                        l0: p.l0 as $r,
+                        inv_l0: p.inv_l0 as $r,
+                        e_mod: p.e_mod as $r,
+                        area: p.area as $r,
+                        ba: p.ba as $r,
+                        xi: p.xi as $r,
+                        node_mass: p.node_mass as $r,
+                        wet_weight: p.wet_weight as $r,
+                        drag_normal: m.drag_normal as $r,
+                        drag_tangential: m.drag_tangential as $r,
+                        added_normal: m.added_normal as $r,
+                        added_tangential: m.added_tangential as $r,
+                        displaced: m.displaced as $r,
+                        contact_area_share: p.contact_area_share as $r,
+                        _pad0: 0.0,
+                        _pad1: 0.0,
                     }
                 }
             }
 
             impl Globals {
-                pub fn from_f64(a: [[f64; 4]; 5]) -> Globals {
+                pub fn new(g: &GlobalValues) -> Globals {
+                    let sb = &g.seabed;
                     Globals {
-                        step: v4(a[0]),
-                        current: v4(a[1]),
-                        seabed: v4(a[2]),
-                        seabed_z: v4(a[3]),
-                        waves: v4(a[4]),
+                        current: v4([g.current.x, g.current.y, g.current.z, 0.0]),
+                        h: g.h as $r,
+                        inv_h: (1.0 / g.h) as $r,
+                        t0: g.t0 as $r,
+                        seabed_z: sb.z as $r,
+                        seabed_stiffness: sb.stiffness as $r,
+                        seabed_damping: sb.damping as $r,
+                        seabed_friction: sb.friction as $r,
+                        seabed_friction_velocity: sb.friction_velocity as $r,
+                        wave_dt: g.wave_dt as $r,
+                        wave_t: g.wave_t as $r,
+                        _pad0: 0.0,
+                        _pad1: 0.0,
                     }
                 }
             }
@@ -118,43 +179,39 @@ macro_rules! real_layouts {
 real_layouts!(f32_layout, f32);
 real_layouts!(f64_layout, f64);
 
-/// The four vec4 rows of a line's `LineReal`, in f64.
-pub fn line_rows(p: &LineParams) -> [[f64; 4]; 4] {
-    let m = &p.morison;
-    [
-        [p.l0, p.inv_l0, p.e_mod, p.area],
-        [p.ba, p.xi, p.node_mass, p.wet_weight],
-        [m.drag_normal, m.drag_tangential, m.added_normal, m.added_tangential],
-        [m.displaced, p.contact_area_share, 0.0, 0.0],
-    ]
-}
-
 /// Bytes of `LineReal`s for `lines`, padded to `MAX_LINES` entries.
 pub fn lines_bytes(prec: Precision, lines: &[LineParams], max_lines: usize) -> Vec<u8> {
     match prec {
         Precision::F32 => {
             let mut v = vec![f32_layout::LineReal::default(); max_lines];
             for (o, p) in v.iter_mut().zip(lines) {
-                *o = f32_layout::LineReal::from_f64(line_rows(p));
+                *o = f32_layout::LineReal::new(p);
             }
             bytemuck::cast_slice(&v).to_vec()
         }
         Precision::F64 => {
             let mut v = vec![f64_layout::LineReal::default(); max_lines];
             for (o, p) in v.iter_mut().zip(lines) {
-                *o = f64_layout::LineReal::from_f64(line_rows(p));
+                *o = f64_layout::LineReal::new(p);
             }
             bytemuck::cast_slice(&v).to_vec()
         }
     }
 }
 
-/// Bytes of a `Globals`.
-pub fn globals_bytes(prec: Precision, rows: [[f64; 4]; 5]) -> Vec<u8> {
+/// Appends the bytes of a `Globals` to `out` (no allocation once `out` has the room).
+pub fn push_globals(prec: Precision, g: &GlobalValues, out: &mut Vec<u8>) {
     match prec {
-        Precision::F32 => bytemuck::bytes_of(&f32_layout::Globals::from_f64(rows)).to_vec(),
-        Precision::F64 => bytemuck::bytes_of(&f64_layout::Globals::from_f64(rows)).to_vec(),
+        Precision::F32 => out.extend_from_slice(bytemuck::bytes_of(&f32_layout::Globals::new(g))),
+        Precision::F64 => out.extend_from_slice(bytemuck::bytes_of(&f64_layout::Globals::new(g))),
     }
+}
+
+/// Bytes of a `Globals`.
+pub fn globals_bytes(prec: Precision, g: &GlobalValues) -> Vec<u8> {
+    let mut v = Vec::new();
+    push_globals(prec, g, &mut v);
+    v
 }
 
 /// Appends `vec4<real>` records to `out`.

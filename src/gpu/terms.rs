@@ -1,11 +1,12 @@
 //! Runs one WGSL physics term per test case through the entry points of `shaders/terms.wgsl`, so
 //! that tests compare each term with its CPU twin on the same inputs.
 
-use super::layout::{self, TestCounts};
+use super::layout::{self, GlobalValues, TestCounts};
 use super::shaders::{self, WG_SIZE};
 use super::{GpuContext, Precision};
 use crate::line::LineParams;
 use crate::physics::seabed::SeabedParams;
+use crate::vec3::V3;
 use crate::Error;
 
 /// Records per case in and out (`IN_STRIDE`, `OUT_STRIDE` in terms.wgsl).
@@ -58,18 +59,14 @@ pub fn run_term_with_waves(
     }
     let globals = layout::globals_bytes(
         prec,
-        [
-            [0.0; 4],
-            [0.0; 4],
-            [
-                seabed.stiffness,
-                seabed.damping,
-                seabed.friction,
-                seabed.friction_velocity,
-            ],
-            [seabed.z, 0.0, 0.0, 0.0],
-            [0.0; 4],
-        ],
+        &GlobalValues {
+            current: V3::ZERO,
+            h: 1.0,
+            t0: 0.0,
+            seabed: *seabed,
+            wave_dt: 0.0,
+            wave_t: 0.0,
+        },
     );
     let lines = layout::lines_bytes(prec, std::slice::from_ref(line), shaders::MAX_LINES);
     let mut input = Vec::new();
@@ -112,12 +109,21 @@ pub fn run_term_with_waves(
     });
     let bgl = pipeline.get_bind_group_layout(0);
     // The automatic layout holds only the bindings the entry point uses.
-    let all = [(0u32, &g), (2, &l), (10, &i), (11, &o), (12, &c), (13, &w)];
-    let used: &[u32] = match entry {
-        "test_seabed" => &[0, 10, 11, 12],
-        "test_update" => &[10, 11, 12],
-        "test_kinematics" => &[10, 11, 12, 13],
-        _ => &[2, 10, 11, 12],
+    use shaders::terms as bind;
+    let all = [
+        (bind::GLOBALS, &g),
+        (bind::LINES, &l),
+        (bind::TEST_IN, &i),
+        (bind::TEST_OUT, &o),
+        (bind::TEST_COUNTS, &c),
+        (bind::WAVE_COMPONENTS, &w),
+    ];
+    let io = [bind::TEST_IN, bind::TEST_OUT, bind::TEST_COUNTS];
+    let used: Vec<u32> = match entry {
+        "test_seabed" => [bind::GLOBALS].into_iter().chain(io).collect(),
+        "test_update" => io.to_vec(),
+        "test_kinematics" => io.into_iter().chain([bind::WAVE_COMPONENTS]).collect(),
+        _ => [bind::LINES].into_iter().chain(io).collect(),
     };
     let entries: Vec<wgpu::BindGroupEntry> = all
         .iter()
@@ -149,10 +155,7 @@ pub fn run_term_with_waves(
     slice.map_async(wgpu::MapMode::Read, move |r| {
         let _ = tx.send(r);
     });
-    dev.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| Error::Gpu {
-        problem: e.to_string(),
-        fix: "check the GPU driver".into(),
-    })?;
+    ctx.wait()?;
     let mapped = matches!(rx.recv(), Ok(Ok(())));
     if !mapped {
         return Err(Error::Gpu {

@@ -15,6 +15,7 @@ use crate::physics::morison::MorisonShare;
 use crate::physics::seabed::SeabedParams;
 use crate::physics::wet_weight_per_length;
 use crate::vec3::V3;
+use serde::{Deserialize, Serialize};
 
 /// Physical and numerical parameters of one line, all SI, derived once from the case.
 #[derive(Clone, Debug)]
@@ -59,25 +60,62 @@ pub struct LineParams {
     pub type_name: String,
 }
 
-/// Inputs of one line in SI units, as read from the case.
-#[derive(Clone, Debug)]
-pub struct LineInput {
-    pub type_name: String,
+/// A line type (material and hydrodynamic coefficients), as the case file's `[[line_types]]`
+/// gives it.
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct LineType {
+    /// Name that `lines[].type` refers to. Required.
+    pub name: String,
+    /// Hydrodynamic (volume-equivalent) diameter [m]. Required.
     pub diameter: f64,
+    /// Dry mass per unit length [kg/m]. Required.
     pub mass_per_length: f64,
+    /// Axial stiffness EA [N]. Required.
     pub ea: f64,
-    /// BA input: [N s], or negative for a fraction of critical.
+    /// Axial strain-rate damping BA [N s]; negative = fraction of a segment's critical damping
+    /// (MoorDyn's convention). Default 0.
+    #[serde(default)]
     pub axial_damping: f64,
+    /// VFIFE mass-proportional damping xi [1/s]. Default 0.
+    #[serde(default)]
     pub internal_damping: f64,
+    /// Normal drag coefficient [-] on the diameter. Default 1.6.
+    #[serde(default = "default_cdn")]
     pub cd_normal: f64,
+    /// Tangential drag coefficient [-] on the surface pi d. Default 0.1.
+    #[serde(default = "default_cdt")]
     pub cd_tangential: f64,
+    /// Normal added-mass coefficient [-]. Default 1.0.
+    #[serde(default = "default_can")]
     pub ca_normal: f64,
+    /// Tangential added-mass coefficient [-]. Default 0.
+    #[serde(default)]
     pub ca_tangential: f64,
+}
+
+fn default_cdn() -> f64 {
+    1.6
+}
+fn default_cdt() -> f64 {
+    0.1
+}
+fn default_can() -> f64 {
+    1.0
+}
+
+/// Where a line runs and how it is cut: its anchor, its fairlead on the platform, its length
+/// and its number of elements.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LineGeometry {
+    /// Anchor position, global [m].
     pub anchor: V3,
+    /// Fairlead position in the platform body frame about the reference point [m].
     pub fairlead_body: V3,
+    /// Unstretched length L [m].
     pub length: f64,
+    /// Number of elements N.
     pub segments: usize,
-    pub strain: StrainMeasure,
 }
 
 /// Water and gravity shared by all lines.
@@ -94,38 +132,40 @@ pub struct Environment {
 }
 
 impl LineParams {
-    pub fn new(inp: &LineInput, env: &Environment) -> LineParams {
-        let n = inp.segments;
-        let l0 = inp.length / n as f64;
-        let area = std::f64::consts::PI * inp.diameter * inp.diameter / 4.0;
+    /// The parameters of a line of type `t` laid out as `g`, accumulating strain `strain`, in
+    /// `env`.
+    pub fn new(t: &LineType, g: &LineGeometry, strain: StrainMeasure, env: &Environment) -> LineParams {
+        let n = g.segments;
+        let l0 = g.length / n as f64;
+        let area = std::f64::consts::PI * t.diameter * t.diameter / 4.0;
         LineParams {
             segments: n,
-            length: inp.length,
+            length: g.length,
             l0,
             inv_l0: 1.0 / l0,
-            diameter: inp.diameter,
+            diameter: t.diameter,
             area,
-            mass_per_length: inp.mass_per_length,
-            ea: inp.ea,
-            e_mod: inp.ea / area,
-            ba: resolve_axial_damping(inp.axial_damping, l0, inp.ea, inp.mass_per_length),
-            xi: inp.internal_damping,
-            strain: inp.strain,
-            node_mass: inp.mass_per_length * l0,
-            wet_weight: wet_weight_per_length(inp.mass_per_length, inp.diameter, env.rho_water, env.gravity),
+            mass_per_length: t.mass_per_length,
+            ea: t.ea,
+            e_mod: t.ea / area,
+            ba: resolve_axial_damping(t.axial_damping, l0, t.ea, t.mass_per_length),
+            xi: t.internal_damping,
+            strain,
+            node_mass: t.mass_per_length * l0,
+            wet_weight: wet_weight_per_length(t.mass_per_length, t.diameter, env.rho_water, env.gravity),
             morison: MorisonShare::new(
                 env.rho_water,
-                inp.diameter,
+                t.diameter,
                 l0,
-                inp.cd_normal,
-                inp.cd_tangential,
-                inp.ca_normal,
-                inp.ca_tangential,
+                t.cd_normal,
+                t.cd_tangential,
+                t.ca_normal,
+                t.ca_tangential,
             ),
-            contact_area_share: 0.5 * inp.diameter * l0,
-            anchor: inp.anchor,
-            fairlead_body: inp.fairlead_body,
-            type_name: inp.type_name.clone(),
+            contact_area_share: 0.5 * t.diameter * l0,
+            anchor: g.anchor,
+            fairlead_body: g.fairlead_body,
+            type_name: t.name.clone(),
         }
     }
 

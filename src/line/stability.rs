@@ -98,7 +98,7 @@ pub fn auto_substeps(dt: f64, limit: f64) -> usize {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::line::{Environment, LineInput};
+    use crate::line::{Environment, LineGeometry, LineType};
     use crate::physics::internal_force::StrainMeasure;
     use crate::vec3::V3;
 
@@ -109,8 +109,8 @@ mod tests {
             gravity: 9.80665,
             current: V3::ZERO,
         };
-        let inp = LineInput {
-            type_name: "main".into(),
+        let t = LineType {
+            name: "main".into(),
             diameter: 0.09,
             mass_per_length: 77.7066,
             ea: 384.243e6,
@@ -120,11 +120,12 @@ mod tests {
             cd_tangential: 0.1,
             ca_normal: 1.0,
             ca_tangential: 0.0,
+        };
+        let g = LineGeometry {
             anchor: V3::new(853.87, 0.0, -320.0),
             fairlead_body: V3::new(5.2, 0.0, -70.0),
             length: 902.2,
             segments: 30,
-            strain: StrainMeasure::Engineering,
         };
         let sb = SeabedParams {
             z: -320.0,
@@ -133,7 +134,7 @@ mod tests {
             friction: 0.0,
             friction_velocity: 1e-3,
         };
-        (LineParams::new(&inp, &env), sb)
+        (LineParams::new(&t, &g, StrainMeasure::Engineering, &env), sb)
     }
 
     #[test]

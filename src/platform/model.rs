@@ -4,11 +4,25 @@
 
 use super::kinematics::{gyroscopic_moment, l_dot, l_matrix, skew, t_gb};
 use super::mass::MassProperties;
-pub use crate::case::spec::WaveKinematics;
 use crate::kinematics::WaterKinematics;
 use crate::vec3::V3;
 use crate::waves::{FixedPoints, Waves};
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
+use serde::{Deserialize, Serialize};
+
+/// Where the Morison strips see the waves (`[platform] wave_kinematics`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum WaveKinematics {
+    /// At each strip's position at rest: first-order consistent with linear (Airy) waves, as
+    /// OpenFAST HydroDyn's default (WaveDisp = 0).
+    #[default]
+    Undisplaced,
+    /// At each strip's displaced position. This adds part of the second-order loads (the
+    /// displacement times the kinematics' gradient, which has a mean: a drift) without the
+    /// others (free surface, convective acceleration, second-order potential).
+    Displaced,
+}
 
 /// A Morison strip on the spar axis (body z).
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -32,12 +32,14 @@ impl TnCurve {
         tension_range / area / 1e6
     }
 
+    /// Miner damage of one counted cycle (or half cycle): n / N(s) = n s^m / a_D.
+    pub fn cycle_damage(&self, c: &Cycle) -> f64 {
+        c.count * self.stress_range(c.range).powf(self.m) / self.a_d
+    }
+
     /// Miner damage of counted cycles: sum n_i / N(s_i).
     pub fn damage(&self, cycles: &[Cycle]) -> f64 {
-        cycles
-            .iter()
-            .map(|c| c.count * self.stress_range(c.range).powf(self.m) / self.a_d)
-            .sum()
+        cycles.iter().map(|c| self.cycle_damage(c)).sum()
     }
 }
 

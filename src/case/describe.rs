@@ -1,0 +1,146 @@
+//! The description `vfmoor check` prints: what a case resolves to.
+
+use super::{Case, Coupled};
+use crate::line::stability::{stable_step, AUTO_FRACTION};
+use crate::motion::Motion;
+
+/// The text `vfmoor check` prints.
+pub fn describe(c: &Case) -> String {
+    use std::fmt::Write;
+    let mut s = String::new();
+    let sys = &c.system;
+    let _ = writeln!(s, "{}: valid", c.path.display());
+    let _ = writeln!(
+        s,
+        "  depth {} m, rho_water {} kg/m3, g {} m/s2, current {:?} m/s",
+        sys.env.depth,
+        sys.env.rho_water,
+        sys.env.gravity,
+        sys.env.current.to_array()
+    );
+    let _ = writeln!(
+        s,
+        "  {} line(s), {} nodes in all",
+        sys.lines.len(),
+        sys.nodes_per_realization()
+    );
+    for (i, p) in sys.lines.iter().enumerate() {
+        let b = stable_step(p, &sys.seabed);
+        let (lim, term) = b.limit();
+        let _ = writeln!(
+            s,
+            "  line {} (type \"{}\"): {} segments of {:.4} m, {} nodes",
+            i + 1,
+            p.type_name,
+            p.segments,
+            p.l0,
+            p.nodes()
+        );
+        let _ = writeln!(
+            s,
+            "    node mass {:.2} kg (ends half), line mass {:.1} kg, wet weight {:.3} N/m ({:.1} kN in all)",
+            p.node_mass,
+            p.mass_per_length * p.length,
+            p.wet_weight,
+            p.wet_weight * p.length / 1e3
+        );
+        let _ = writeln!(
+            s,
+            "    axial damping BA {:.4e} N s, internal damping xi {} 1/s, strain {:?}",
+            p.ba, p.xi, p.strain
+        );
+        let _ = writeln!(
+            s,
+            "    stable step: axial wave {:.3} ms, with axial damping {:.3} ms, seabed contact {:.3} ms -> {:.3} ms ({term})",
+            1e3 * b.axial_wave, 1e3 * b.axial_damping, 1e3 * b.seabed_contact, 1e3 * lim
+        );
+    }
+    let m = &c.mooring;
+    let _ = writeln!(
+        s,
+        "  stable limit {:.3} ms (line {}, {}); coupling step {} s",
+        1e3 * m.limit,
+        m.limit_line + 1,
+        m.limit_term,
+        c.dt
+    );
+    let _ = writeln!(
+        s,
+        "  mooring step {:.4} ms ({}), {} substep(s) per coupling step",
+        1e3 * m.h,
+        if m.auto {
+            format!("auto: at most {:.0} % of the limit, dividing dt", 100.0 * AUTO_FRACTION)
+        } else {
+            "as given".into()
+        },
+        m.substeps
+    );
+    let _ = writeln!(
+        s,
+        "  duration {} s, output every {} s",
+        c.duration,
+        c.dt * c.output_every as f64
+    );
+    let motion = match &c.motion {
+        _ if c.coupled.is_some() => "computed (coupled platform)".to_string(),
+        Motion::Fixed => "fixed".to_string(),
+        Motion::Sinusoid(_) => "sinusoid".into(),
+        Motion::Table { time, .. } => format!("table of {} rows", time.len()),
+    };
+    let _ = writeln!(s, "  motion: {motion}");
+    if let Some(cp) = &c.coupled {
+        describe_coupled(&mut s, c, cp);
+    }
+    s
+}
+
+fn describe_coupled(s: &mut String, c: &Case, cp: &Coupled) {
+    use std::fmt::Write;
+    let m = &cp.model;
+    let mp = &m.mass;
+    let _ = writeln!(
+        s,
+        "  floating system, assembled from {} bodies by parallel axes:",
+        c.spec.bodies.len()
+    );
+    let _ = writeln!(
+        s,
+        "    mass {:.0} kg, centre of mass ({:.4}, {:.4}, {:.4}) m",
+        mp.mass, mp.cm.x, mp.cm.y, mp.cm.z
+    );
+    let (ixx, iyy, izz, ixz) = (
+        mp.inertia[(0, 0)],
+        mp.inertia[(1, 1)],
+        mp.inertia[(2, 2)],
+        mp.inertia[(0, 2)],
+    );
+    let _ = writeln!(
+        s,
+        "    inertia about the reference point: Ixx {ixx:.4e}, Iyy {iyy:.4e}, Izz {izz:.4e}, Ixz {ixz:.4e} kg m2"
+    );
+    let submerged = m.strips.iter().filter(|st| st.z < 0.0).count();
+    let _ = writeln!(
+        s,
+        "    {} Morison strips ({submerged} submerged); added mass: surge {:.4e} kg, pitch {:.4e} kg m2",
+        m.strips.len(),
+        m.added_mass[(0, 0)],
+        m.added_mass[(4, 4)]
+    );
+    let buoyancy = m.rho_water * m.gravity * m.displaced_volume;
+    let _ = writeln!(s, "    buoyancy {buoyancy:.4e} N, weight {:.4e} N", mp.mass * m.gravity);
+    if let Some(r) = &m.rotor {
+        let rpm = r.speed * 30.0 / std::f64::consts::PI;
+        let aero = if m.wind.is_some() { "on" } else { "off (no [wind])" };
+        let _ = writeln!(
+            s,
+            "    rotor at {rpm:.3} rpm, spin inertia {:.4e} kg m2, aerodynamic load {aero}",
+            r.spin_inertia
+        );
+    }
+    let _ = writeln!(
+        s,
+        "    waves: {} component(s); initial offsets {:?} (m, deg)",
+        cp.waves.components.len(),
+        cp.initial
+    );
+}

@@ -1,0 +1,164 @@
+//! `[motion]`: the prescribed motion of the platform reference point, as sinusoids or a table
+//! read from a CSV file.
+
+use super::checks::positive;
+use super::spec::{CaseFile, SinusoidSpec};
+use crate::motion::{Motion, Sinusoid, DOF_NAMES};
+use crate::Error;
+use std::path::Path;
+
+/// The prescribed motion of `[motion]` (fixed when absent).
+pub fn resolve_motion(spec: &CaseFile, file: &Path) -> Result<Motion, Error> {
+    let Some(m) = &spec.motion else {
+        return Ok(Motion::Fixed);
+    };
+    let sins: [Option<SinusoidSpec>; 6] = [m.surge, m.sway, m.heave, m.roll, m.pitch, m.yaw];
+    match m.kind.as_str() {
+        "sinusoid" => {
+            if m.file.is_some() {
+                return Err(Error::input(
+                    file,
+                    "motion.file",
+                    "is given with kind = \"sinusoid\"",
+                    "remove `file`, or set kind = \"table\"",
+                ));
+            }
+            let mut out = [None; 6];
+            for (i, s) in sins.iter().enumerate() {
+                if let Some(s) = s {
+                    positive(
+                        file,
+                        &format!("motion.{}.period", DOF_NAMES[i]),
+                        s.period,
+                        "period in s",
+                    )?;
+                    out[i] = Some(Sinusoid {
+                        amplitude: s.amplitude,
+                        period: s.period,
+                        phase: s.phase,
+                    });
+                }
+            }
+            Ok(Motion::Sinusoid(out))
+        }
+        "table" => {
+            if let Some(i) = sins.iter().position(Option::is_some) {
+                return Err(Error::input(
+                    file,
+                    format!("motion.{}", DOF_NAMES[i]),
+                    "is a sinusoid but kind = \"table\"",
+                    "remove the sinusoids or set kind = \"sinusoid\"",
+                ));
+            }
+            let rel = m.file.as_ref().ok_or_else(|| {
+                Error::input(
+                    file,
+                    "motion.file",
+                    "is missing for kind = \"table\"",
+                    "add file = \"motion.csv\" (columns time,surge,sway,heave,roll,pitch,yaw)",
+                )
+            })?;
+            let path = file.parent().unwrap_or(Path::new(".")).join(rel);
+            read_motion_table(&path)
+        }
+        other => Err(Error::input(
+            file,
+            "motion.kind",
+            format!("\"{other}\" is not a motion kind"),
+            "use \"sinusoid\" or \"table\"",
+        )),
+    }
+}
+
+/// Reads a motion table: a header naming `time` and any of surge..yaw, then rows [s, m, deg].
+pub fn read_motion_table(path: &Path) -> Result<Motion, Error> {
+    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
+    let (_, header) = lines.next().ok_or_else(|| {
+        Error::input(
+            path,
+            "(header)",
+            "the table is empty",
+            "add a header line time,surge,sway,heave,roll,pitch,yaw and rows",
+        )
+    })?;
+    let cols: Vec<String> = header.split(',').map(|c| c.trim().to_ascii_lowercase()).collect();
+    let time_col = cols.iter().position(|c| c == "time").ok_or_else(|| {
+        Error::input(
+            path,
+            "(header)",
+            format!("has no `time` column: {header}"),
+            "name the columns time,surge,sway,heave,roll,pitch,yaw",
+        )
+    })?;
+    let mut map = [None; 6];
+    for (ci, c) in cols.iter().enumerate() {
+        match DOF_NAMES.iter().position(|d| d == c) {
+            Some(d) => map[d] = Some(ci),
+            None if ci != time_col => {
+                return Err(Error::input(
+                    path,
+                    "(header)",
+                    format!("unknown column `{c}`"),
+                    "use only time,surge,sway,heave,roll,pitch,yaw",
+                ))
+            }
+            None => {}
+        }
+    }
+    let (mut time, mut values) = (Vec::new(), Vec::new());
+    for (ln, row) in lines {
+        let key = format!("row at line {}", ln + 1);
+        let f: Vec<f64> = row
+            .split(',')
+            .map(|s| s.trim().parse::<f64>())
+            .collect::<Result<_, _>>()
+            .map_err(|e| {
+                Error::input(
+                    path,
+                    &key,
+                    format!("has a value that is not a number ({e})"),
+                    "write plain numbers separated by commas",
+                )
+            })?;
+        if f.len() != cols.len() {
+            return Err(Error::input(
+                path,
+                &key,
+                format!("has {} values for {} columns", f.len(), cols.len()),
+                "give one value per header column",
+            ));
+        }
+        let t = f[time_col];
+        if let Some(&last) = time.last() {
+            if t <= last || t.is_nan() {
+                return Err(Error::input(
+                    path,
+                    &key,
+                    format!("time {t} s does not increase (previous {last} s)"),
+                    "sort the rows by strictly increasing time",
+                ));
+            }
+        }
+        let mut v = [0.0; 6];
+        for d in 0..6 {
+            if let Some(ci) = map[d] {
+                v[d] = f[ci];
+            }
+        }
+        time.push(t);
+        values.push(v);
+    }
+    if time.is_empty() {
+        return Err(Error::input(
+            path,
+            "(rows)",
+            "the table has no rows",
+            "add at least one row of values",
+        ));
+    }
+    Ok(Motion::Table { time, values })
+}

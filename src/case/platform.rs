@@ -1,0 +1,205 @@
+//! The floating system of a coupled case: `[[bodies]]`, `[platform]`, `[rotor]`, `[wind]` and
+//! `[waves]` resolved into the platform model and its sea, each part by its own function.
+
+use super::checks::{non_negative, positive};
+use super::spec::{CaseFile, MorisonSpec, RotorSpec, WavesSpec};
+use super::Coupled;
+use crate::line::Environment;
+use crate::platform::mass::Component;
+use crate::platform::model::{PlatformModel, Rotor, Strip};
+use crate::waves::Waves;
+use crate::Error;
+use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
+use std::path::Path;
+
+/// The platform and its sea, or `None` for a case without `[platform]`.
+pub fn resolve_coupled(spec: &CaseFile, env: &Environment, file: &Path) -> Result<Option<Coupled>, Error> {
+    let Some(p) = &spec.platform else { return Ok(None) };
+    let comps = bodies(spec, file)?;
+    positive(
+        file,
+        "platform.displaced_volume",
+        p.displaced_volume,
+        "displaced volume in m3",
+    )?;
+    let mut strips = Vec::new();
+    for (i, m) in p.morison.iter().enumerate() {
+        strips.extend(morison_strips(m, i, file)?);
+    }
+    let rotor = spec.rotor.as_ref().map(|r| rotor(r, file)).transpose()?;
+    let wind = spec.wind.as_ref().map(|w| {
+        let d = w.direction.to_radians();
+        Vector3::new(w.speed * d.cos(), w.speed * d.sin(), 0.0)
+    });
+    let waves = match &spec.waves {
+        None => Waves::still(env.depth, env.current),
+        Some(w) => waves(w, env, file)?,
+    };
+    let mass = crate::platform::mass::assemble(&comps);
+    let added_mass = PlatformModel::strip_added_mass(&strips, env.rho_water);
+    let mut model = PlatformModel {
+        mass,
+        rho_water: env.rho_water,
+        gravity: env.gravity,
+        displaced_volume: p.displaced_volume,
+        c_hs: Matrix6::from_diagonal(&Vector6::from(p.hydrostatic_stiffness)),
+        k_extra: Matrix6::from_diagonal(&Vector6::from(p.extra_stiffness)),
+        b_damp: Matrix6::from_diagonal(&Vector6::from(p.linear_damping)),
+        strips,
+        rotor,
+        wind,
+        added_mass,
+        wave_kinematics: p.wave_kinematics,
+        strip_waves: None,
+    };
+    model.cache_strip_waves(&waves);
+    let i = &spec.initial;
+    Ok(Some(Coupled {
+        model,
+        waves,
+        initial: [i.surge, i.sway, i.heave, i.roll, i.pitch, i.yaw],
+    }))
+}
+
+/// The rigid components of `[[bodies]]`.
+fn bodies(spec: &CaseFile, file: &Path) -> Result<Vec<Component>, Error> {
+    if spec.bodies.is_empty() {
+        return Err(Error::input(
+            file,
+            "bodies",
+            "is empty but [platform] is given",
+            "list the platform, tower, nacelle and rotor as [[bodies]]",
+        ));
+    }
+    let mut comps = Vec::new();
+    for (i, b) in spec.bodies.iter().enumerate() {
+        positive(file, &format!("bodies[{i}].mass"), b.mass, "mass in kg")?;
+        for (k, v) in b.inertia.iter().enumerate() {
+            non_negative(
+                file,
+                &format!("bodies[{i}].inertia[{k}]"),
+                *v,
+                "inertia about the body's own centre of mass in kg m2",
+            )?;
+        }
+        comps.push(Component {
+            name: b.name.clone(),
+            mass: b.mass,
+            cm: Vector3::from(b.cm),
+            inertia: Matrix3::from_diagonal(&Vector3::from(b.inertia)),
+        });
+    }
+    Ok(comps)
+}
+
+/// Section `i` of `[[platform.morison]]` cut into equal strips no longer than its strip length.
+fn morison_strips(m: &MorisonSpec, i: usize, file: &Path) -> Result<Vec<Strip>, Error> {
+    let k = |f: &str| format!("platform.morison[{i}].{f}");
+    if m.z_top <= m.z_bottom {
+        return Err(Error::input(
+            file,
+            k("z_top"),
+            format!("= {} is not above z_bottom = {}", m.z_top, m.z_bottom),
+            "give the section's top above its bottom",
+        ));
+    }
+    positive(file, &k("diameter"), m.diameter, "diameter in m")?;
+    positive(file, &k("strip_length"), m.strip_length, "strip length in m")?;
+    let span = m.z_top - m.z_bottom;
+    let n = (span / m.strip_length - 1e-9).ceil().max(1.0) as usize;
+    let (d_top, d_bot) = (m.diameter, m.diameter_bottom.unwrap_or(m.diameter));
+    Ok((0..n)
+        .map(|j| {
+            let z = m.z_top - (j as f64 + 0.5) * span / n as f64;
+            let s = (m.z_top - z) / span;
+            Strip {
+                z,
+                length: span / n as f64,
+                diameter: d_top + s * (d_bot - d_top),
+                cd: m.cd,
+                ca: m.ca,
+            }
+        })
+        .collect())
+}
+
+/// `[rotor]`, with the NREL 5 MW thrust curve when it gives no table.
+fn rotor(r: &RotorSpec, file: &Path) -> Result<Rotor, Error> {
+    positive(file, "rotor.diameter", r.diameter, "rotor diameter in m")?;
+    non_negative(file, "rotor.spin_inertia", r.spin_inertia, "spin inertia in kg m2")?;
+    let ct_table: Vec<(f64, f64)> = match &r.ct_table {
+        Some(t) => t.iter().map(|a| (a[0], a[1])).collect(),
+        None => crate::platform::nrel5mw::CT_TABLE.to_vec(),
+    };
+    if ct_table.windows(2).any(|w| w[1].0 <= w[0].0) {
+        return Err(Error::input(
+            file,
+            "rotor.ct_table",
+            "wind speeds do not increase",
+            "sort the table by strictly increasing wind speed",
+        ));
+    }
+    Ok(Rotor {
+        hub: Vector3::from(r.hub),
+        diameter: r.diameter,
+        spin_inertia: r.spin_inertia,
+        speed: r.rpm * std::f64::consts::PI / 30.0,
+        ct_table,
+        rho_air: r.rho_air,
+    })
+}
+
+/// The sea of `[waves]`: still water, a regular wave or a JONSWAP sea, with the current.
+pub fn waves(w: &WavesSpec, env: &Environment, file: &Path) -> Result<Waves, Error> {
+    let current = env.current;
+    let need = |v: Option<f64>, key: &str, what: &str| {
+        v.filter(|x| *x > 0.0).ok_or_else(|| {
+            Error::input(
+                file,
+                format!("waves.{key}"),
+                format!("is missing or not positive for kind = \"{}\"", w.kind),
+                format!("give the {what}"),
+            )
+        })
+    };
+    match w.kind.as_str() {
+        "still" => Ok(Waves::still(env.depth, current)),
+        "regular" => Ok(Waves::regular(
+            need(w.height, "height", "wave height in m")?,
+            need(w.period, "period", "wave period in s")?,
+            w.direction,
+            env.depth,
+            env.gravity,
+            w.ramp,
+            current,
+        )),
+        "jonswap" => {
+            if w.components == 0 {
+                return Err(Error::input(
+                    file,
+                    "waves.components",
+                    "= 0",
+                    "use 100 or more components",
+                ));
+            }
+            Ok(Waves::jonswap(
+                need(w.hs, "hs", "significant wave height in m")?,
+                need(w.tp, "tp", "peak period in s")?,
+                w.gamma,
+                w.components,
+                w.seed,
+                w.direction,
+                env.depth,
+                env.gravity,
+                w.ramp,
+                current,
+            ))
+        }
+        k => Err(Error::input(
+            file,
+            "waves.kind",
+            format!("\"{k}\" is not a wave kind"),
+            "use \"still\", \"regular\" or \"jonswap\"",
+        )),
+    }
+}

@@ -1,0 +1,328 @@
+//! The checks that turn a parsed case file into a [`Case`]: each table by its own function, with
+//! messages that name the file, the key and the fix.
+
+use super::checks::{non_negative, positive};
+use super::ensemble::{check_vary_targets, validate_ensemble};
+use super::motion::resolve_motion;
+use super::platform::resolve_coupled;
+use super::spec::{CaseFile, LineSpec, MooringDt, SimulationSpec};
+use super::{Case, MooringStep};
+use crate::kinematics::UniformCurrent;
+use crate::line::stability::{auto_substeps, stable_step, StepLimit};
+use crate::line::{Environment, LineGeometry, LineParams, LineType, MooringSystem};
+use crate::motion::Pose;
+use crate::physics::seabed::SeabedParams;
+use crate::statics::StaticsOptions;
+use crate::vec3::V3;
+use crate::Error;
+use std::path::Path;
+
+/// Validates every table of `spec` and resolves the case.
+pub fn validate(spec: CaseFile, file: &Path) -> Result<Case, Error> {
+    let output_every = simulation(&spec.simulation, file)?;
+    let env = environment(&spec, file)?;
+    let seabed = seabed(&spec, file)?;
+    line_types(&spec, file)?;
+    let motion = resolve_motion(&spec, file)?;
+    let i = &spec.initial;
+    let pose0 = if spec.platform.is_some() {
+        Pose::from_dofs_deg([i.surge, i.sway, i.heave, i.roll, i.pitch, i.yaw])
+    } else {
+        motion.pose_at(0.0)
+    };
+    if spec.lines.is_empty() {
+        return Err(Error::input(file, "lines", "is empty", "add a [[lines]] table"));
+    }
+    let params = spec
+        .lines
+        .iter()
+        .enumerate()
+        .map(|(i, l)| line(&spec, i, l, &pose0, &env, file))
+        .collect::<Result<Vec<_>, _>>()?;
+    let system = MooringSystem::new(params, env, seabed);
+    let sim = &spec.simulation;
+    let mooring = choose_mooring_step(&system, sim.dt, sim.mooring_dt, file)?;
+    let statics = statics(&spec, file)?;
+    let coupled = resolve_coupled(&spec, &env, file)?;
+    validate_ensemble(&spec, file)?;
+    check_vary_targets(&spec, file)?;
+    if coupled.is_some() && spec.motion.is_some() {
+        return Err(Error::input(
+            file,
+            "motion",
+            "is given with a [platform]: the platform's motion is computed",
+            "remove [motion] (prescribed motion) or [platform] (coupled run)",
+        ));
+    }
+    Ok(Case {
+        coupled,
+        path: file.to_path_buf(),
+        water: UniformCurrent { velocity: env.current },
+        system,
+        motion,
+        duration: sim.duration,
+        dt: sim.dt,
+        output_every,
+        mooring,
+        statics,
+        spec,
+    })
+}
+
+/// `[simulation]`: the steps; returns the coupling steps per output row.
+fn simulation(sim: &SimulationSpec, file: &Path) -> Result<usize, Error> {
+    positive(file, "simulation.duration", sim.duration, "simulated time in s")?;
+    positive(file, "simulation.dt", sim.dt, "coupling step in s, e.g. 0.01")?;
+    positive(
+        file,
+        "simulation.output_dt",
+        sim.output_dt,
+        "output interval in s, a multiple of dt",
+    )?;
+    let output_every = (sim.output_dt / sim.dt).round();
+    if output_every < 1.0 || (output_every * sim.dt - sim.output_dt).abs() > 1e-9 * sim.output_dt {
+        return Err(Error::input(
+            file,
+            "simulation.output_dt",
+            format!("= {} s is not a whole multiple of dt = {} s", sim.output_dt, sim.dt),
+            format!("use a multiple of dt, e.g. {} s", (output_every.max(1.0)) * sim.dt),
+        ));
+    }
+    Ok(output_every as usize)
+}
+
+/// `[environment]`.
+fn environment(spec: &CaseFile, file: &Path) -> Result<Environment, Error> {
+    let envs = &spec.environment;
+    positive(file, "environment.depth", envs.depth, "water depth in m")?;
+    non_negative(
+        file,
+        "environment.rho_water",
+        envs.rho_water,
+        "water density in kg/m3 (0 for vacuum)",
+    )?;
+    non_negative(file, "environment.gravity", envs.gravity, "gravity in m/s2")?;
+    Ok(Environment {
+        depth: envs.depth,
+        rho_water: envs.rho_water,
+        gravity: envs.gravity,
+        current: V3::from_array(envs.current),
+    })
+}
+
+/// `[seabed]`.
+fn seabed(spec: &CaseFile, file: &Path) -> Result<SeabedParams, Error> {
+    let sb = &spec.seabed;
+    non_negative(file, "seabed.stiffness", sb.stiffness, "contact stiffness kbot in Pa/m")?;
+    non_negative(file, "seabed.damping", sb.damping, "contact damping cbot in Pa s/m")?;
+    non_negative(file, "seabed.friction", sb.friction, "Coulomb coefficient")?;
+    positive(
+        file,
+        "seabed.friction_velocity",
+        sb.friction_velocity,
+        "friction speed scale in m/s, e.g. 1e-3",
+    )?;
+    Ok(SeabedParams {
+        z: -spec.environment.depth,
+        stiffness: sb.stiffness,
+        damping: sb.damping,
+        friction: sb.friction,
+        friction_velocity: sb.friction_velocity,
+    })
+}
+
+/// `[[line_types]]`.
+fn line_types(spec: &CaseFile, file: &Path) -> Result<(), Error> {
+    if spec.line_types.is_empty() {
+        return Err(Error::input(
+            file,
+            "line_types",
+            "is empty",
+            "add a [[line_types]] table",
+        ));
+    }
+    for (i, t) in spec.line_types.iter().enumerate() {
+        let k = |f: &str| format!("line_types[{i}].{f}");
+        positive(file, &k("diameter"), t.diameter, "diameter in m")?;
+        positive(
+            file,
+            &k("mass_per_length"),
+            t.mass_per_length,
+            "mass per length in kg/m",
+        )?;
+        positive(file, &k("ea"), t.ea, "axial stiffness EA in N")?;
+        non_negative(file, &k("internal_damping"), t.internal_damping, "damping xi in 1/s")?;
+        for (name, v) in [
+            ("cd_normal", t.cd_normal),
+            ("cd_tangential", t.cd_tangential),
+            ("ca_normal", t.ca_normal),
+            ("ca_tangential", t.ca_tangential),
+        ] {
+            non_negative(file, &k(name), v, "coefficient")?;
+        }
+        if spec.line_types[..i].iter().any(|o| o.name == t.name) {
+            return Err(Error::input(
+                file,
+                k("name"),
+                format!("\"{}\" is defined twice", t.name),
+                "give each line type a unique name",
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Line `i` of `[[lines]]`, with the platform at `pose0`.
+fn line(
+    spec: &CaseFile,
+    i: usize,
+    l: &LineSpec,
+    pose0: &Pose,
+    env: &Environment,
+    file: &Path,
+) -> Result<LineParams, Error> {
+    let k = |f: &str| format!("lines[{i}].{f}");
+    let t: &LineType = spec.line_types.iter().find(|t| t.name == l.line_type).ok_or_else(|| {
+        let names: Vec<_> = spec.line_types.iter().map(|t| format!("\"{}\"", t.name)).collect();
+        Error::input(
+            file,
+            k("type"),
+            format!("\"{}\" is not a defined line type", l.line_type),
+            format!("use one of {}", names.join(", ")),
+        )
+    })?;
+    positive(file, &k("length"), l.length, "unstretched length in m")?;
+    if l.segments < 1 {
+        return Err(Error::input(
+            file,
+            k("segments"),
+            format!("= {} must be at least 1", l.segments),
+            "use 20 or more segments for a catenary line",
+        ));
+    }
+    let anchor = V3::from_array(l.anchor);
+    let tol = 1e-6 * env.depth;
+    if anchor.z < -env.depth - tol {
+        return Err(Error::input(
+            file,
+            k("anchor"),
+            format!("z = {} m is below the seabed at z = {} m", anchor.z, -env.depth),
+            format!("put the anchor on the seabed (z = {}) or above it", -env.depth),
+        ));
+    }
+    let fair = pose0.to_global(V3::from_array(l.fairlead));
+    if fair.z < -env.depth - tol {
+        return Err(Error::input(
+            file,
+            k("fairlead"),
+            format!("is below the seabed (global z = {:.3} m)", fair.z),
+            "check the fairlead's body-frame position and the water depth",
+        ));
+    }
+    let chord = (fair - anchor).norm();
+    if chord > 1.1 * l.length {
+        return Err(Error::input(
+            file,
+            k("length"),
+            format!(
+                "= {} m cannot reach the fairlead: the anchor is {:.3} m away, more than the length stretched by 10 %",
+                l.length, chord
+            ),
+            format!(
+                "lengthen the line to at least {:.3} m or move the anchor closer",
+                chord / 1.1
+            ),
+        ));
+    }
+    let geometry = LineGeometry {
+        anchor,
+        fairlead_body: V3::from_array(l.fairlead),
+        length: l.length,
+        segments: l.segments as usize,
+    };
+    Ok(LineParams::new(t, &geometry, spec.simulation.strain, env))
+}
+
+/// `[statics]`.
+fn statics(spec: &CaseFile, file: &Path) -> Result<StaticsOptions, Error> {
+    let st = &spec.statics;
+    positive(
+        file,
+        "statics.tolerance",
+        st.tolerance,
+        "node-speed tolerance in m/s, e.g. 1e-5",
+    )?;
+    positive(
+        file,
+        "statics.max_time",
+        st.max_time,
+        "pseudo-time limit in s, e.g. 1000",
+    )?;
+    Ok(StaticsOptions {
+        tolerance: st.tolerance,
+        max_time: st.max_time,
+    })
+}
+
+/// The stable bound over all lines and the step to use.
+pub fn choose_mooring_step(
+    sys: &MooringSystem,
+    dt: f64,
+    requested: MooringDt,
+    file: &Path,
+) -> Result<MooringStep, Error> {
+    let (mut limit, mut term, mut line) = (f64::INFINITY, StepLimit::AxialWave, 0);
+    for (i, p) in sys.lines.iter().enumerate() {
+        let (l, t) = stable_step(p, &sys.seabed).limit();
+        if l < limit {
+            (limit, term, line) = (l, t, i);
+        }
+    }
+    let auto_k = auto_substeps(dt, limit);
+    match requested {
+        MooringDt::Auto => Ok(MooringStep {
+            h: dt / auto_k as f64,
+            substeps: auto_k,
+            limit,
+            limit_term: term,
+            limit_line: line,
+            auto: true,
+        }),
+        MooringDt::Fixed(h) => {
+            positive(file, "simulation.mooring_dt", h, "mooring step in s, or \"auto\"")?;
+            let suggestion = format!(
+                "use mooring_dt = \"auto\" or a step that divides dt and is at most {:.4e} s, e.g. {:.4e} s",
+                limit,
+                dt / auto_k as f64
+            );
+            if h > limit {
+                return Err(Error::input(
+                    file,
+                    "simulation.mooring_dt",
+                    format!(
+                        "= {h} s is above the stable limit {limit:.4e} s of line {} (set by the {term})",
+                        line + 1
+                    ),
+                    suggestion,
+                ));
+            }
+            let k = (dt / h).round();
+            if k < 1.0 || (k * h - dt).abs() > 1e-9 * dt {
+                return Err(Error::input(
+                    file,
+                    "simulation.mooring_dt",
+                    format!("= {h} s does not divide the coupling step dt = {dt} s"),
+                    suggestion,
+                ));
+            }
+            Ok(MooringStep {
+                h: dt / k,
+                substeps: k as usize,
+                limit,
+                limit_term: term,
+                limit_line: line,
+                auto: false,
+            })
+        }
+    }
+}

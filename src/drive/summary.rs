@@ -1,0 +1,137 @@
+//! `summary.json`, typed: what a run did and the statistics of every channel. It serializes and
+//! deserializes both ways, so scripts and the console read fields, not strings.
+
+use super::RunReport;
+use crate::gpu::AdapterSummary;
+use crate::output::write_atomic;
+pub use crate::output::ChannelMap;
+use crate::statics::LineStatics;
+use crate::Error;
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// How a run ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum RunStatus {
+    Completed,
+    Failed,
+}
+
+/// `summary.json` of `vfmoor run`.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct RunSummary {
+    /// The case file.
+    pub case: String,
+    /// Start of the `steady` window [s].
+    pub stats_from: f64,
+    /// Statistics of every channel over the whole record.
+    pub channels: ChannelMap,
+    /// The same from `stats_from` on.
+    pub steady: ChannelMap,
+    /// The static solution the run started from, per line.
+    pub statics: Vec<LineStatics>,
+    /// The assembled floating system, for a coupled run.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub platform: Option<PlatformSummary>,
+    pub run: RunInfo,
+}
+
+/// Mass properties of the floating system about its reference point.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct PlatformSummary {
+    /// Total mass [kg].
+    pub mass: f64,
+    /// Centre of mass, body frame [m].
+    pub cm: [f64; 3],
+    /// Ixx, Iyy, Izz about the reference point [kg m^2].
+    pub inertia_diagonal: [f64; 3],
+}
+
+/// What ran, and how fast.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct RunInfo {
+    pub version: String,
+    /// The line backend (`cpu f64, 2 threads`, `gpu f32, TwoPass kernel, ...`).
+    pub backend: String,
+    pub precision: String,
+    pub adapter: Option<AdapterSummary>,
+    pub status: RunStatus,
+    /// Coupling steps done.
+    pub steps: usize,
+    /// Coupling step [s].
+    pub dt: f64,
+    /// Mooring step [s] and substeps per coupling step.
+    pub mooring_dt: f64,
+    pub substeps: usize,
+    /// The stable bound [s] and the term that sets it.
+    pub mooring_dt_limit: f64,
+    pub mooring_dt_limited_by: String,
+    pub simulated_seconds: f64,
+    /// Nodes per realization and node updates done.
+    pub nodes: usize,
+    pub node_steps: f64,
+    /// Wall time of the static solution, then of the time loop [s].
+    pub static_wall_seconds: f64,
+    pub wall_seconds: f64,
+    /// Coupled runs: the platform steps, the part of them in the Morison strips, the lines, and
+    /// the part of those in the water kinematics [s].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub platform_wall_seconds: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub platform_morison_wall_seconds: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mooring_wall_seconds: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mooring_kinematics_wall_seconds: Option<f64>,
+    pub node_steps_per_second: f64,
+    pub real_time_factor: f64,
+    /// Why the run stopped early.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub error: Option<String>,
+    /// Wall time of everything [s].
+    pub total_wall_seconds: f64,
+}
+
+impl RunSummary {
+    /// Reads a `summary.json`.
+    pub fn read(path: &Path) -> Result<RunSummary, Error> {
+        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        serde_json::from_str(&text).map_err(|e| {
+            Error::input(
+                path,
+                "(file)",
+                format!("is not a vfmoor summary.json: {e}"),
+                "point at the summary.json a `vfmoor run` wrote",
+            )
+        })
+    }
+}
+
+/// Completes `summary` (error, total wall time), writes it atomically and returns the report, or
+/// the run's failure once its outputs are on disk.
+pub fn finish(
+    mut summary: RunSummary,
+    failure: Option<Error>,
+    t_total: Instant,
+    timeseries: PathBuf,
+    summary_path: PathBuf,
+) -> Result<RunReport, Error> {
+    if let Some(e) = &failure {
+        summary.run.error = Some(e.to_string());
+        summary.run.status = RunStatus::Failed;
+    }
+    summary.run.total_wall_seconds = t_total.elapsed().as_secs_f64();
+    let text =
+        serde_json::to_string_pretty(&summary).map_err(|e| Error::io(&summary_path, std::io::Error::other(e)))?;
+    write_atomic(&summary_path, text.as_bytes())?;
+    match failure {
+        Some(e) => Err(e),
+        None => Ok(RunReport {
+            summary,
+            timeseries,
+            summary_path,
+        }),
+    }
+}

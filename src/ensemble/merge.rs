@@ -1,0 +1,127 @@
+//! Shards of one ensemble merged into the outputs one run would give, and the records of a
+//! folder read back.
+
+use super::record::Record;
+use super::{read_json, record_path, series_dir, write_json, write_outputs, EnsembleDoc, EnsembleRun, Plan};
+use crate::Error;
+use serde::Deserialize;
+use std::path::{Path, PathBuf};
+
+/// Records found in `dir/realizations` (unfinished `.tmp` files are ignored), sorted.
+pub fn read_records(dir: &Path) -> Result<Vec<Record>, Error> {
+    let rd = dir.join("realizations");
+    let mut out = vec![];
+    let Ok(entries) = std::fs::read_dir(&rd) else {
+        return Ok(out);
+    };
+    for e in entries {
+        let p = e.map_err(|e| Error::io(&rd, e))?.path();
+        if p.extension().is_some_and(|x| x == "json") {
+            out.push(read_json::<Record>(&p)?);
+        }
+    }
+    out.sort_by_key(|r| r.realization);
+    Ok(out)
+}
+
+/// The part of a shard's `ensemble.json` a merge reads: how it ran.
+#[derive(Deserialize)]
+struct ShardRun {
+    run: EnsembleRun,
+}
+
+/// Merges shard folders into `out`: the same realizations.csv and ensemble.json statistics as
+/// one run over all their realizations.
+pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<EnsembleDoc, Error> {
+    let mut plan: Option<Plan> = None;
+    let mut records: Vec<(Record, &PathBuf)> = vec![];
+    let (mut walls, mut simulated) = (0.0, 0.0);
+    let mut backends = vec![];
+    for d in dirs {
+        let plan_path = d.join("plan.json");
+        if !plan_path.exists() {
+            return Err(Error::input(
+                d,
+                "plan.json",
+                "is missing: this is not a folder written by `vfmoor ensemble`",
+                "give the --out folders of the shards' `vfmoor ensemble` runs",
+            ));
+        }
+        let p: Plan = read_json(&plan_path)?;
+        match &plan {
+            None => plan = Some(p.clone()),
+            Some(first) => {
+                if let Some(field) = first.differs(&p) {
+                    return Err(Error::input(
+                        &plan_path,
+                        field,
+                        format!(
+                            "differs from {}'s: these are shards of different ensembles",
+                            dirs[0].display()
+                        ),
+                        "merge only shards of one case run with the same overrides",
+                    ));
+                }
+            }
+        }
+        // A shard that was interrupted has records but no ensemble.json: its time is unknown.
+        if let Ok(e) = read_json::<ShardRun>(&d.join("ensemble.json")) {
+            walls += e.run.wall_seconds;
+            simulated += e.run.simulated_seconds;
+            backends.push(e.run.backend);
+        }
+        for r in read_records(d)? {
+            if let Some((_, other)) = records.iter().find(|(x, _)| x.realization == r.realization) {
+                return Err(Error::input(
+                    d,
+                    format!("realization {}", r.realization),
+                    format!("is also in {}", other.display()),
+                    "merge shards with disjoint --first/--realizations ranges",
+                ));
+            }
+            records.push((r, d));
+        }
+    }
+    let Some(mut plan) = plan else {
+        return Err(Error::input(
+            "merge",
+            "DIRS",
+            "no shard folders given",
+            "vfmoor merge DIR1 DIR2 ... --out DIR",
+        ));
+    };
+    records.sort_by_key(|(r, _)| r.realization);
+    std::fs::create_dir_all(out.join("realizations")).map_err(|e| Error::io(out, e))?;
+    for (r, d) in &records {
+        write_json(&record_path(out, r.realization), r)?;
+        let s = series_dir(d, r.realization);
+        if s.join("timeseries.csv").exists() {
+            let o = series_dir(out, r.realization);
+            std::fs::create_dir_all(&o).map_err(|e| Error::io(&o, e))?;
+            std::fs::copy(s.join("timeseries.csv"), o.join("timeseries.csv")).map_err(|e| Error::io(&s, e))?;
+        }
+    }
+    let recs: Vec<Record> = records.into_iter().map(|(r, _)| r).collect();
+    plan.first = recs.first().map(|r| r.realization).unwrap_or(0);
+    plan.count = recs.last().map(|r| r.realization + 1 - plan.first).unwrap_or(0);
+    write_json(&out.join("plan.json"), &plan)?;
+    let missing: Vec<usize> = (plan.first..plan.first + plan.count)
+        .filter(|i| recs.binary_search_by_key(i, |r| r.realization).is_err())
+        .collect();
+    let run = EnsembleRun {
+        version: env!("CARGO_PKG_VERSION").into(),
+        merged_from: Some(dirs.iter().map(|d| d.display().to_string()).collect()),
+        backend: None,
+        backends: Some(backends),
+        adapter: None,
+        precision: None,
+        realizations_run: None,
+        realizations_resumed: None,
+        missing_realizations: Some(missing),
+        wall_seconds: walls,
+        simulated_seconds: simulated,
+        realization_seconds_per_wall_second: simulated / walls.max(1e-12),
+        total_wall_seconds: None,
+    };
+    write_outputs(out, &plan, &recs, run)
+}

@@ -1,0 +1,192 @@
+//! What fixes an ensemble's realizations: the plan that shards and resumed runs must agree on,
+//! and the one function that gives realization i its seed, its drawn inputs and its sea.
+//!
+//! Realization i of a case is fixed by the case and i alone: its wave seed is the i-th output of
+//! SplitMix64 seeded with the case's `waves.seed` (shifted right by one bit, so that it is a TOML
+//! integer), and its `[[ensemble.vary]]` inputs are drawn from ChaCha8 seeded with that seed,
+//! stream 1 (the wave phases use stream 0). So realization 17 is the same alone, in a batch of 64,
+//! or in shard 3 of 10, and `vfmoor run CASE --set waves.seed=SEED` with the seed of
+//! `realizations.csv` (and the drawn inputs) replays it.
+
+use crate::case::spec::{FatigueSpec, VarySpec};
+use crate::case::{Case, Coupled, Input};
+use crate::stats::fatigue::TnCurve;
+use crate::Error;
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// The i-th output (from 0) of SplitMix64 seeded with `base`, shifted right by one bit.
+pub fn realization_seed(base: u64, i: usize) -> u64 {
+    let mut z = base.wrapping_add((i as u64).wrapping_add(1).wrapping_mul(0x9E37_79B9_7F4A_7C15));
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    (z ^ (z >> 31)) >> 1
+}
+
+/// The `[[ensemble.vary]]` inputs of the realization with wave seed `seed`.
+pub fn draw_inputs(vary: &[VarySpec], seed: u64) -> Vec<Input> {
+    use rand_chacha::rand_core::{RngCore, SeedableRng};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    rng.set_stream(1);
+    vary.iter()
+        .map(|v| {
+            let u = (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
+            let value = match (&v.uniform, &v.values) {
+                (Some([lo, hi]), _) => lo + u * (hi - lo),
+                (None, Some(list)) => list[((u * list.len() as f64) as usize).min(list.len() - 1)],
+                (None, None) => f64::NAN,
+            };
+            Input {
+                key: v.key.clone(),
+                value,
+            }
+        })
+        .collect()
+}
+
+/// What fixes an ensemble's realizations: shards and resumed runs must agree on all of it.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct Plan {
+    pub case: String,
+    /// FNV-1a 64 of the case file's text.
+    pub case_fingerprint: String,
+    pub sets: Vec<String>,
+    pub base_seed: u64,
+    pub duration: f64,
+    pub dt: f64,
+    pub output_dt: f64,
+    pub stats_from: f64,
+    pub window: f64,
+    pub vary: Vec<VarySpec>,
+    pub fatigue: FatigueSpec,
+    /// The JONSWAP Hs every realization has (none when it is varied or the sea is not JONSWAP).
+    pub hs_target: Option<f64>,
+    /// The nominal diameter used [m], and where it came from.
+    pub nominal_diameter: f64,
+    pub nominal_diameter_source: String,
+    /// Realizations first..first + count - 1.
+    pub first: usize,
+    pub count: usize,
+}
+
+impl Plan {
+    /// The first field (other than the realization range) in which two plans differ.
+    pub fn differs(&self, other: &Plan) -> Option<&'static str> {
+        let checks: [(&'static str, bool); 10] = [
+            (
+                "case_fingerprint (the case file's text)",
+                self.case_fingerprint == other.case_fingerprint,
+            ),
+            ("sets (--set overrides)", self.sets == other.sets),
+            ("base_seed", self.base_seed == other.base_seed),
+            ("duration", self.duration == other.duration),
+            ("dt", self.dt == other.dt),
+            ("output_dt", self.output_dt == other.output_dt),
+            ("stats_from", self.stats_from == other.stats_from),
+            ("window", self.window == other.window),
+            ("vary", self.vary == other.vary),
+            (
+                "fatigue",
+                self.fatigue == other.fatigue && self.nominal_diameter == other.nominal_diameter,
+            ),
+        ];
+        checks.iter().find(|(_, same)| !same).map(|(n, _)| *n)
+    }
+}
+
+fn fnv1a(text: &str) -> String {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in text.bytes() {
+        h ^= b as u64;
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    format!("{h:016x}")
+}
+
+/// A case prepared for ensembles.
+pub struct Ensemble {
+    pub base: Case,
+    pub plan: Plan,
+    pub curve: TnCurve,
+}
+
+/// One realization to run: its index, seed, drawn inputs, and its platform and sea.
+pub struct Member {
+    pub index: usize,
+    pub seed: u64,
+    pub inputs: Vec<Input>,
+    pub coupled: Coupled,
+}
+
+impl Ensemble {
+    /// Reads the case (with `--set` overrides); it must be a coupled case.
+    pub fn load(path: &Path, sets: &[String]) -> Result<Ensemble, Error> {
+        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        let base = Case::from_str(&text, path, sets)?;
+        if base.coupled.is_none() {
+            return Err(Error::input(
+                path,
+                "platform",
+                "is missing: an ensemble runs the coupled floating system in random seas",
+                "add [platform] (and [waves], kind = \"jonswap\"), e.g. as cases/oc3_lc3.toml",
+            ));
+        }
+        let spec = &base.spec;
+        crate::case::validate_ensemble_record(spec, path)?;
+        let stats_from = spec.ensemble.stats_from;
+        let window = spec.ensemble.window.unwrap_or(spec.simulation.duration - stats_from);
+        let (d, source) = match spec.fatigue.nominal_diameter {
+            Some(d) => (d, "fatigue.nominal_diameter".to_string()),
+            None => {
+                let m = base.system.lines[0].mass_per_length;
+                (
+                    (m / 19.9e3).sqrt(),
+                    format!("the first line's {m} kg/m by the studless-chain mass 19.9e3 d^2 kg/m"),
+                )
+            }
+        };
+        let f = &spec.fatigue;
+        let plan = Plan {
+            case: path.display().to_string(),
+            case_fingerprint: fnv1a(&text),
+            sets: sets.to_vec(),
+            base_seed: spec.waves.as_ref().map(|w| w.seed).unwrap_or(0),
+            duration: spec.simulation.duration,
+            dt: spec.simulation.dt,
+            output_dt: spec.simulation.output_dt,
+            stats_from,
+            window,
+            vary: spec.ensemble.vary.clone(),
+            fatigue: f.clone(),
+            hs_target: spec
+                .waves
+                .as_ref()
+                .filter(|w| w.kind == "jonswap" && !spec.ensemble.vary.iter().any(|v| v.key == "waves.hs"))
+                .and_then(|w| w.hs),
+            nominal_diameter: d,
+            nominal_diameter_source: source,
+            first: 0,
+            count: 0,
+        };
+        let curve = TnCurve {
+            a_d: f.a_d,
+            m: f.m,
+            nominal_diameter: d,
+        };
+        Ok(Ensemble { base, plan, curve })
+    }
+
+    /// Realization `i`: its wave seed, drawn inputs, and its platform in its own sea, from
+    /// [`Case::realization`] (which `vfmoor run --set waves.seed=SEED` replays).
+    pub fn member(&self, i: usize) -> Result<Member, Error> {
+        let seed = realization_seed(self.plan.base_seed, i);
+        let inputs = draw_inputs(&self.plan.vary, seed);
+        let coupled = self.base.realization(seed, &inputs)?;
+        Ok(Member {
+            index: i,
+            seed,
+            inputs,
+            coupled,
+        })
+    }
+}

@@ -1,0 +1,243 @@
+//! Running realizations: one at a time on a CPU core, or a batch of them on the GPU, each row
+//! going into the realization's streaming statistics (and its series file when kept), each
+//! finished realization leaving its record on disk.
+
+use super::plan::{Ensemble, Member};
+use super::record::{Accumulator, Record};
+use super::{record_path, series_dir, write_json};
+use crate::drive::coupled::CoupledBatch;
+use crate::drive::factory::{self, Water};
+use crate::drive::{channels::Layout, run_loop, Driver};
+use crate::gpu::backend::GpuOptions;
+use crate::gpu::{GpuContext, Precision};
+use crate::output::SeriesWriter;
+use crate::statics::Statics;
+use crate::waves::Waves;
+use crate::Error;
+use std::path::Path;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Arc;
+use std::time::Instant;
+
+/// Coupling steps between progress updates.
+const PROGRESS_EVERY: usize = 500;
+
+/// Progress on stderr: a bar over realization-steps with realizations done and throughput.
+pub struct Progress {
+    bar: Option<indicatif::ProgressBar>,
+    total: usize,
+    dt: f64,
+    t0: Instant,
+    /// Realizations finished.
+    pub done: AtomicUsize,
+}
+
+impl Progress {
+    pub fn new(on: bool, realizations: usize, steps: usize, dt: f64) -> Progress {
+        use std::io::IsTerminal;
+        let bar = (on && std::io::stderr().is_terminal()).then(|| {
+            let b = indicatif::ProgressBar::new((realizations * steps) as u64);
+            b.set_style(
+                indicatif::ProgressStyle::with_template("{bar:30} {percent:>3}% | ETA {eta} | {msg}")
+                    .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+            );
+            b
+        });
+        Progress {
+            bar,
+            total: realizations,
+            dt,
+            t0: Instant::now(),
+            done: AtomicUsize::new(0),
+        }
+    }
+
+    /// `steps` more realization-steps, and `finished` more realizations done.
+    fn update(&self, steps: usize, finished: usize) {
+        let done = self.done.fetch_add(finished, Ordering::Relaxed) + finished;
+        if let Some(b) = &self.bar {
+            b.inc(steps as u64);
+            let sim = b.position() as f64 * self.dt;
+            b.set_message(format!(
+                "{done}/{} realizations | {:.2} h simulated | {:.1} realization-s/s",
+                self.total,
+                sim / 3600.0,
+                sim / self.t0.elapsed().as_secs_f64().max(1e-9)
+            ));
+        }
+    }
+
+    pub fn finish(&self) {
+        if let Some(b) = &self.bar {
+            b.finish_and_clear();
+        }
+    }
+}
+
+/// Where each step's output row goes: the accumulator, and the series file when kept.
+struct Sink {
+    acc: Accumulator,
+    series: Option<SeriesWriter>,
+}
+
+impl Sink {
+    fn new(ens: &Ensemble, dir: &Path, i: usize, keep: bool) -> Result<Sink, Error> {
+        let names = Layout::coupled(ens.base.system.lines.len()).names().to_vec();
+        let series = if keep {
+            let d = series_dir(dir, i);
+            std::fs::create_dir_all(&d).map_err(|e| Error::io(&d, e))?;
+            Some(SeriesWriter::create(
+                &d.join("timeseries.csv"),
+                names.clone(),
+                ens.plan.stats_from,
+            )?)
+        } else {
+            None
+        };
+        let acc = Accumulator::new(
+            &names,
+            ens.plan.stats_from,
+            ens.plan.window,
+            ens.curve,
+            ens.plan.fatigue.range_bin,
+        );
+        Ok(Sink { acc, series })
+    }
+
+    fn push(&mut self, t: f64, row: &[f64]) -> Result<(), Error> {
+        self.acc.push(t, row);
+        if let Some(s) = &mut self.series {
+            s.write(t, row)?;
+        }
+        Ok(())
+    }
+
+    fn finish(self, m: &Member, simulated: f64, reason: Option<String>, backend: &str) -> Record {
+        let mut r = self.acc.finish(m.index, m.seed, m.inputs.clone(), simulated, reason);
+        r.backend = backend.to_string();
+        r
+    }
+}
+
+/// The error with the batch-local realization index replaced by the ensemble's.
+fn relabel(e: Error, index: usize) -> Error {
+    match e {
+        Error::NonFinite { line, node, time, .. } => Error::NonFinite {
+            realization: index,
+            line,
+            node,
+            time,
+        },
+        Error::PlatformNonFinite { time, .. } => Error::PlatformNonFinite {
+            realization: index,
+            time,
+        },
+        e => e,
+    }
+}
+
+/// Normalized backend name of a record ("cpu f64", "gpu f32", "gpu f64").
+fn backend_name(gpu: Option<Precision>) -> String {
+    match gpu {
+        None => "cpu f64".into(),
+        Some(p) => format!("gpu {p}"),
+    }
+}
+
+/// Runs one realization alone on the CPU (serial line backend: the ensemble is spread over the
+/// cores by realization) and writes its record.
+pub fn run_cpu(
+    ens: &Ensemble,
+    m: &Member,
+    st: &Statics,
+    dir: &Path,
+    keep: bool,
+    progress: &Progress,
+) -> Result<Record, Error> {
+    let case = &ens.base;
+    let cp = &m.coupled;
+    let mut backend = factory::cpu_backend(case, st, 1, Water::One(&cp.waves))?;
+    backend.set_serial();
+    let mut batch = CoupledBatch::new(case, vec![cp], backend);
+    let mut sink = Sink::new(ens, dir, m.index, keep)?;
+    let mut reported = 0;
+    let failure = run_loop(&mut batch, case, &mut |_, t, row| sink.push(t, row), &mut |n| {
+        if n % PROGRESS_EVERY == 0 {
+            progress.update(n - reported, 0);
+            reported = n;
+        }
+    })?;
+    let reason = failure.map(|e| relabel(e, m.index).to_string());
+    let rec = sink.finish(m, batch.steps_done() as f64 * case.dt, reason, &backend_name(None));
+    write_json(&record_path(dir, m.index), &rec)?;
+    progress.update(case.coupling_steps().saturating_sub(reported), 1);
+    Ok(rec)
+}
+
+/// Runs `members` as one GPU batch and writes their records. A realization that goes non-finite
+/// is recorded as failed and the batch is run again without it (the others' results do not
+/// depend on it).
+#[allow(clippy::too_many_arguments)]
+pub fn run_gpu_batch(
+    ens: &Ensemble,
+    members: &[Member],
+    st: &Statics,
+    ctx: &Arc<GpuContext>,
+    precision: Precision,
+    dir: &Path,
+    keep: &[usize],
+    progress: &Progress,
+) -> Result<Vec<Record>, Error> {
+    let case = &ens.base;
+    let name = backend_name(Some(precision));
+    let mut live: Vec<&Member> = members.iter().collect();
+    let mut out = vec![];
+    let n_steps = case.coupling_steps();
+    while !live.is_empty() {
+        let seas: Vec<&Waves> = live.iter().map(|m| &m.coupled.waves).collect();
+        let opts = GpuOptions {
+            precision,
+            ..Default::default()
+        };
+        let backend = factory::gpu_backend(case, st, live.len(), Water::Each(&seas), ctx.clone(), opts)?;
+        let mut batch = CoupledBatch::new(case, live.iter().map(|m| &m.coupled).collect(), Box::new(backend));
+        let mut sinks: Vec<Sink> = live
+            .iter()
+            .map(|m| Sink::new(ens, dir, m.index, keep.contains(&m.index)))
+            .collect::<Result<_, _>>()?;
+        let mut reported = 0;
+        let n_live = live.len();
+        let failure = run_loop(&mut batch, case, &mut |r, t, row| sinks[r].push(t, row), &mut |n| {
+            if n % PROGRESS_EVERY == 0 {
+                progress.update((n - reported) * n_live, 0);
+                reported = n;
+            }
+        })?;
+        let simulated = batch.steps_done() as f64 * case.dt;
+        match failure {
+            Some(e) => {
+                let r = match &e {
+                    Error::NonFinite { realization, .. } | Error::PlatformNonFinite { realization, .. } => *realization,
+                    _ => return Err(e),
+                };
+                // Record the failed one; rerun the rest.
+                let m = live.remove(r);
+                let sink = sinks.swap_remove(r);
+                let rec = sink.finish(m, simulated, Some(relabel(e, m.index).to_string()), &name);
+                write_json(&record_path(dir, m.index), &rec)?;
+                progress.update(0, 1);
+                out.push(rec);
+            }
+            None => {
+                for (m, sink) in live.iter().zip(sinks) {
+                    let rec = sink.finish(m, simulated, None, &name);
+                    write_json(&record_path(dir, m.index), &rec)?;
+                    out.push(rec);
+                }
+                progress.update((n_steps - reported) * live.len(), live.len());
+                live.clear();
+            }
+        }
+    }
+    Ok(out)
+}

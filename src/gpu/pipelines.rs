@@ -1,0 +1,88 @@
+//! The stepping kernels of one precision and the bind group layout they share, compiled once per
+//! device ([`super::GpuContext::pipelines`] caches them). The layout comes from the binding table
+//! of [`super::shaders`], the same table the WGSL header is generated from.
+
+use super::context::GpuContext;
+use super::shaders::{self, BindingKind};
+use super::Precision;
+use crate::Error;
+
+/// Compiled kernels of `shaders/step.wgsl` and their layout.
+pub struct Pipelines {
+    pub precision: Precision,
+    pub layout: wgpu::BindGroupLayout,
+    /// All substeps of a line in one workgroup.
+    pub step_wg: wgpu::ComputePipeline,
+    /// One substep of every element, then of every node.
+    pub elements: wgpu::ComputePipeline,
+    pub nodes: wgpu::ComputePipeline,
+    /// Each line's end forces.
+    pub end_forces: wgpu::ComputePipeline,
+    /// The water kinematics at every node.
+    pub kinematics: wgpu::ComputePipeline,
+}
+
+/// The layout entry of one binding of the table.
+fn layout_entry(b: &shaders::Binding) -> wgpu::BindGroupLayoutEntry {
+    let (ty, has_dynamic_offset) = match b.kind {
+        BindingKind::Uniform => (wgpu::BufferBindingType::Uniform, false),
+        BindingKind::UniformDynamic => (wgpu::BufferBindingType::Uniform, true),
+        BindingKind::StorageRead => (wgpu::BufferBindingType::Storage { read_only: true }, false),
+        BindingKind::StorageReadWrite => (wgpu::BufferBindingType::Storage { read_only: false }, false),
+    };
+    wgpu::BindGroupLayoutEntry {
+        binding: b.index,
+        visibility: wgpu::ShaderStages::COMPUTE,
+        ty: wgpu::BindingType::Buffer {
+            ty,
+            has_dynamic_offset,
+            min_binding_size: None,
+        },
+        count: None,
+    }
+}
+
+impl Pipelines {
+    /// Compiles the stepping module in `precision` on `ctx`'s device.
+    pub fn new(ctx: &GpuContext, precision: Precision) -> Result<Pipelines, Error> {
+        let dev = &ctx.device;
+        let module = ctx.shader("vfmoor step", &shaders::step_module(precision))?;
+        let entries: Vec<_> = shaders::STEP_BINDINGS.iter().map(layout_entry).collect();
+        let layout = dev.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("vfmoor step"),
+            entries: &entries,
+        });
+        let pl = dev.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("vfmoor step"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let scope = dev.push_error_scope(wgpu::ErrorFilter::Validation);
+        let pipeline = |entry: &str| {
+            dev.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+                label: Some(entry),
+                layout: Some(&pl),
+                module: &module,
+                entry_point: Some(entry),
+                compilation_options: Default::default(),
+                cache: None,
+            })
+        };
+        let p = Pipelines {
+            precision,
+            step_wg: pipeline("step_wg"),
+            elements: pipeline("elements_pass"),
+            nodes: pipeline("nodes_pass"),
+            end_forces: pipeline("end_forces"),
+            kinematics: pipeline("kinematics_pass"),
+            layout,
+        };
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(Error::Gpu {
+                problem: format!("pipeline creation failed: {e}"),
+                fix: "report this as a bug".into(),
+            });
+        }
+        Ok(p)
+    }
+}
