@@ -1,7 +1,9 @@
 //! Platform pose and prescribed motion of the platform reference point (method.md section 2 for the
-//! Cardan angles and T_gb).
+//! Cardan angles; T_gb is [`crate::platform::kinematics::t_gb`]).
 
+use crate::platform::kinematics::t_gb;
 use crate::vec3::V3;
+use nalgebra::Matrix3;
 
 /// Names of the six degrees of freedom, in order.
 pub const DOF_NAMES: [&str; 6] = ["surge", "sway", "heave", "roll", "pitch", "yaw"];
@@ -36,24 +38,17 @@ impl Pose {
         ]
     }
 
-    /// The global-to-body rotation T_gb of Eq. 2 (rows).
-    pub fn t_gb(&self) -> [[f64; 3]; 3] {
+    /// The global-to-body rotation T_gb of Eq. 2.
+    pub fn t_gb(&self) -> Matrix3<f64> {
         let [a, b, g] = self.angles;
-        let (sa, ca) = a.sin_cos();
-        let (sb, cb) = b.sin_cos();
-        let (sg, cg) = g.sin_cos();
-        [
-            [cb * cg, sa * sb * cg + ca * sg, sa * sg - ca * sb * cg],
-            [-cb * sg, ca * cg - sa * sb * sg, ca * sb * sg + sa * cg],
-            [sb, -sa * cb, ca * cb],
-        ]
+        t_gb(a, b, g)
     }
 
     /// Global position of a point given in the body frame about O_t: `O_t + T_gb^T r`.
     pub fn to_global(&self, r_body: V3) -> V3 {
         let t = self.t_gb();
         let r = [r_body.x, r_body.y, r_body.z];
-        let col = |i: usize| t[0][i] * r[0] + t[1][i] * r[1] + t[2][i] * r[2];
+        let col = |i: usize| t[(0, i)] * r[0] + t[(1, i)] * r[1] + t[(2, i)] * r[2];
         self.translation + V3::new(col(0), col(1), col(2))
     }
 }
@@ -134,7 +129,7 @@ mod tests {
         let t = p.t_gb();
         for i in 0..3 {
             for j in 0..3 {
-                let d: f64 = (0..3).map(|k| t[i][k] * t[j][k]).sum();
+                let d: f64 = (0..3).map(|k| t[(i, k)] * t[(j, k)]).sum();
                 assert!((d - if i == j { 1.0 } else { 0.0 }).abs() < 1e-14);
             }
         }

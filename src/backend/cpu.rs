@@ -33,7 +33,7 @@ pub struct CpuBackend<W: WaterKinematics = UniformCurrent> {
     held_a: Vec<V3>,
     /// With held kinematics: the sea's constants at every node's static position, when the
     /// kinematics are taken there (`simulation.kinematics = "undisplaced"`).
-    fixed: Option<crate::waves::FixedPoints>,
+    fixed: Option<crate::waves::fixed_points::FixedPoints>,
     /// The time the held kinematics are for (they are taken at the end of each step, where the
     /// end forces use them, and held over the next step, as on the GPU).
     held_t: Option<f64>,
@@ -73,7 +73,7 @@ impl<W: WaterKinematics> CpuBackend<W> {
     /// called on a new backend (at t = 0), instead of where the nodes are at each coupling step.
     pub fn hold_at_rest(&mut self, waves: &crate::waves::Waves) {
         self.hold_kinematics = true;
-        self.fixed = Some(crate::waves::FixedPoints::new(waves, &self.state.x));
+        self.fixed = Some(crate::waves::fixed_points::FixedPoints::new(waves, &self.state.x));
         self.held_t = None;
         self.update_forces(0.0);
     }

@@ -1,6 +1,6 @@
 //! The description `vfmoor check` prints: what a case resolves to.
 
-use super::{Case, Coupled};
+use super::model::{Case, Coupled};
 use crate::line::stability::{stable_step, AUTO_FRACTION};
 use crate::motion::Motion;
 

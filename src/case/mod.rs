@@ -2,6 +2,7 @@
 //! turn it into a resolved [`Case`] (SI parameters, stable mooring step, motion, the floating
 //! system) with messages that name the file, the key and the fix.
 //!
+//! - [`model`]: the resolved case;
 //! - [`validate`]: the tables of a case, each by its own function, and the mooring step;
 //! - [`platform`]: the floating system of a coupled case and its sea;
 //! - [`motion`]: prescribed motion, sinusoids or a table;
@@ -11,6 +12,7 @@
 pub mod checks;
 pub mod describe;
 pub mod ensemble;
+pub mod model;
 pub mod motion;
 pub mod overrides;
 pub mod platform;
@@ -19,67 +21,14 @@ pub mod validate;
 
 pub use describe::describe;
 pub use ensemble::{validate_ensemble_record, Input, VARY_KEYS};
+pub use model::{Case, Coupled, MooringStep};
 pub use motion::read_motion_table;
 pub use validate::choose_mooring_step;
 
 use crate::backend::{FairleadPath, KinematicsRefresh};
-use crate::kinematics::UniformCurrent;
-use crate::line::stability::{StepLimit, AUTO_FRACTION};
-use crate::line::MooringSystem;
-use crate::motion::Motion;
-use crate::platform::model::PlatformModel;
-use crate::statics::StaticsOptions;
-use crate::waves::Waves;
 use crate::Error;
 use spec::CaseFile;
-use std::path::{Path, PathBuf};
-
-/// The mooring step chosen for a case.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct MooringStep {
-    /// Mooring step h [s].
-    pub h: f64,
-    /// Substeps per coupling step k = dt / h.
-    pub substeps: usize,
-    /// Smallest stable bound over all lines [s], the term that sets it and its line (0-based).
-    pub limit: f64,
-    pub limit_term: StepLimit,
-    pub limit_line: usize,
-    /// Whether `h` was chosen automatically.
-    pub auto: bool,
-}
-
-/// A validated case.
-#[derive(Clone, Debug)]
-pub struct Case {
-    /// The case file.
-    pub path: PathBuf,
-    pub spec: CaseFile,
-    pub system: MooringSystem,
-    pub water: UniformCurrent,
-    pub motion: Motion,
-    pub duration: f64,
-    /// Coupling step [s].
-    pub dt: f64,
-    /// Coupling steps per output row.
-    pub output_every: usize,
-    pub mooring: MooringStep,
-    pub statics: StaticsOptions,
-    /// The floating platform and its sea, for a coupled run.
-    pub coupled: Option<Coupled>,
-}
-
-/// A coupled case: the platform model, the sea and the initial offsets.
-#[derive(Clone, Debug)]
-pub struct Coupled {
-    pub model: PlatformModel,
-    pub waves: Waves,
-    /// Initial offsets surge, sway, heave [m], roll, pitch, yaw [deg].
-    pub initial: [f64; 6],
-}
-
-/// Fraction of the stable limit that `auto` uses, re-exported for messages.
-pub const AUTO_STEP_FRACTION: f64 = AUTO_FRACTION;
+use std::path::Path;
 
 impl Case {
     /// Whether the fairleads follow the parabolic path (`simulation.fairlead_path`).

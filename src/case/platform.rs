@@ -2,8 +2,8 @@
 //! `[waves]` resolved into the platform model and its sea, each part by its own function.
 
 use super::checks::{non_negative, positive};
+use super::model::Coupled;
 use super::spec::{CaseFile, MorisonSpec, RotorSpec, WavesSpec};
-use super::Coupled;
 use crate::line::Environment;
 use crate::platform::mass::Component;
 use crate::platform::model::{PlatformModel, Rotor, Strip};

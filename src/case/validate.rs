@@ -3,10 +3,10 @@
 
 use super::checks::{non_negative, positive};
 use super::ensemble::{check_vary_targets, validate_ensemble};
+use super::model::{Case, MooringStep};
 use super::motion::resolve_motion;
 use super::platform::resolve_coupled;
 use super::spec::{CaseFile, LineSpec, MooringDt, SimulationSpec};
-use super::{Case, MooringStep};
 use crate::kinematics::UniformCurrent;
 use crate::line::stability::{auto_substeps, stable_step, StepLimit};
 use crate::line::{Environment, LineGeometry, LineParams, LineType, MooringSystem};

@@ -4,7 +4,7 @@
 //! path between them, (4) the fairlead forces at t_{n+1} go back to the platform.
 
 use super::channels::{Frame, Layout};
-use super::{fairleads, Driver};
+use super::driver::{fairleads, CoupledTimings, Driver};
 use crate::backend::LineBackend;
 use crate::case::{Case, Coupled};
 use crate::line::kernel::EndForces;
@@ -44,14 +44,6 @@ pub fn initial_state(cp: &Coupled) -> Vector6<f64> {
         i[4].to_radians(),
         i[5].to_radians(),
     )
-}
-
-/// Wall time of the parts of a coupled step [s].
-#[derive(Clone, Copy, Debug, Default)]
-pub struct CoupledTimings {
-    pub platform: f64,
-    pub platform_morison: f64,
-    pub mooring: f64,
 }
 
 /// `realizations` coupled floating systems advancing together: each its own platform and sea

@@ -3,7 +3,7 @@
 //! k mooring substeps.
 
 use super::channels::{Frame, Layout};
-use super::{fairleads, Driver};
+use super::driver::{fairleads, Driver};
 use crate::backend::LineBackend;
 use crate::case::Case;
 use crate::motion::Pose;

@@ -1,7 +1,6 @@
 //! `summary.json`, typed: what a run did and the statistics of every channel. It serializes and
 //! deserializes both ways, so scripts and the console read fields, not strings.
 
-use super::RunReport;
 use crate::gpu::AdapterSummary;
 use crate::output::write_atomic;
 pub use crate::output::ChannelMap;
@@ -10,6 +9,14 @@ use crate::Error;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
+
+/// What a finished run reports.
+#[derive(Clone, Debug)]
+pub struct RunReport {
+    pub summary: RunSummary,
+    pub timeseries: PathBuf,
+    pub summary_path: PathBuf,
+}
 
 /// How a run ended.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]

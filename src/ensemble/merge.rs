@@ -1,8 +1,10 @@
 //! Shards of one ensemble merged into the outputs one run would give, and the records of a
 //! folder read back.
 
+use super::doc::{write_outputs, EnsembleDoc, EnsembleRun};
+use super::files::{read_json, record_path, series_dir, write_json};
+use super::plan::Plan;
 use super::record::Record;
-use super::{read_json, record_path, series_dir, write_json, write_outputs, EnsembleDoc, EnsembleRun, Plan};
 use crate::Error;
 use serde::Deserialize;
 use std::path::{Path, PathBuf};

@@ -2,9 +2,9 @@
 //! going into the realization's streaming statistics (and its series file when kept), each
 //! finished realization leaving its record on disk.
 
+use super::files::{record_path, series_dir, write_json};
 use super::plan::{Ensemble, Member};
 use super::record::{Accumulator, Record};
-use super::{record_path, series_dir, write_json};
 use crate::drive::coupled::CoupledBatch;
 use crate::drive::factory::{self, Water};
 use crate::drive::{channels::Layout, run_loop, Driver};

@@ -4,10 +4,11 @@
 //! reads every fairlead force back once ([`super::step`]).
 
 use super::chunk::{self, Chunk, ChunkSpec, Shared};
+use super::context::GpuContext;
 use super::layout::{self, GlobalValues};
 use super::pipelines::Pipelines;
+use super::precision::Precision;
 use super::shaders;
-use super::{GpuContext, Precision};
 use crate::backend::LineBackend;
 use crate::line::kernel::EndForces;
 use crate::line::state::BatchState;

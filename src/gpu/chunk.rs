@@ -6,8 +6,8 @@
 //! lavapipe); all chunks run in the same submission.
 
 use super::layout::{self, Counts, GlobalValues, LineInfo, Substep};
+use super::precision::Precision;
 use super::shaders::{self, step as bind};
-use super::Precision;
 use crate::line::state::BatchState;
 use crate::line::MooringSystem;
 use crate::vec3::V3;

@@ -2,7 +2,7 @@
 //! compiled pipelines cached per precision so that a new batch or a rerun compiles nothing.
 
 use super::pipelines::Pipelines;
-use super::Precision;
+use super::precision::Precision;
 use crate::Error;
 use serde::{Deserialize, Serialize};
 use std::sync::{Arc, Mutex};
@@ -154,7 +154,7 @@ impl GpuContext {
         if let Some(p) = &cache[slot] {
             return Ok(p.clone());
         }
-        let p = Arc::new(Pipelines::new(self, precision)?);
+        let p = Arc::new(Pipelines::new(&self.device, precision)?);
         cache[slot] = Some(p.clone());
         Ok(p)
     }
@@ -194,17 +194,6 @@ impl GpuContext {
 
     /// Compiles a WGSL module inside an error scope, so that a shader error is an [`Error`].
     pub fn shader(&self, label: &str, source: &str) -> Result<wgpu::ShaderModule, Error> {
-        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let module = self.device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some(label),
-            source: wgpu::ShaderSource::Wgsl(source.into()),
-        });
-        match pollster::block_on(scope.pop()) {
-            None => Ok(module),
-            Some(e) => Err(Error::Gpu {
-                problem: format!("shader {label} failed to compile: {e}"),
-                fix: "report this as a bug".into(),
-            }),
-        }
+        super::pipelines::compile(&self.device, label, source)
     }
 }

@@ -2,7 +2,7 @@
 //! sync): `#[repr(C)]`, `bytemuck::Pod`, sizes asserted at compile time. Real-valued structs exist
 //! once per precision.
 
-use super::Precision;
+use super::precision::Precision;
 use crate::line::LineParams;
 use crate::physics::seabed::SeabedParams;
 use crate::vec3::V3;
@@ -76,7 +76,7 @@ macro_rules! real_layouts {
     ($module:ident, $r:ty) => {
         /// Real-valued mirrors in one precision.
         pub mod $module {
-            use super::GlobalValues;
+            use crate::gpu::layout::GlobalValues;
             use crate::line::LineParams;
             use bytemuck::{Pod, Zeroable};
 

@@ -1,10 +1,9 @@
 //! The stepping kernels of one precision and the bind group layout they share, compiled once per
-//! device ([`super::GpuContext::pipelines`] caches them). The layout comes from the binding table
+//! device ([`super::context::GpuContext::pipelines`] caches them). The layout comes from the binding table
 //! of [`super::shaders`], the same table the WGSL header is generated from.
 
-use super::context::GpuContext;
+use super::precision::Precision;
 use super::shaders::{self, BindingKind};
-use super::Precision;
 use crate::Error;
 
 /// Compiled kernels of `shaders/step.wgsl` and their layout.
@@ -42,11 +41,26 @@ fn layout_entry(b: &shaders::Binding) -> wgpu::BindGroupLayoutEntry {
     }
 }
 
+/// Compiles a WGSL module inside an error scope, so that a shader error is an [`Error`].
+pub fn compile(dev: &wgpu::Device, label: &str, source: &str) -> Result<wgpu::ShaderModule, Error> {
+    let scope = dev.push_error_scope(wgpu::ErrorFilter::Validation);
+    let module = dev.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some(label),
+        source: wgpu::ShaderSource::Wgsl(source.into()),
+    });
+    match pollster::block_on(scope.pop()) {
+        None => Ok(module),
+        Some(e) => Err(Error::Gpu {
+            problem: format!("shader {label} failed to compile: {e}"),
+            fix: "report this as a bug".into(),
+        }),
+    }
+}
+
 impl Pipelines {
-    /// Compiles the stepping module in `precision` on `ctx`'s device.
-    pub fn new(ctx: &GpuContext, precision: Precision) -> Result<Pipelines, Error> {
-        let dev = &ctx.device;
-        let module = ctx.shader("vfmoor step", &shaders::step_module(precision))?;
+    /// Compiles the stepping module in `precision` on `dev`.
+    pub fn new(dev: &wgpu::Device, precision: Precision) -> Result<Pipelines, Error> {
+        let module = compile(dev, "vfmoor step", &shaders::step_module(precision))?;
         let entries: Vec<_> = shaders::STEP_BINDINGS.iter().map(layout_entry).collect();
         let layout = dev.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("vfmoor step"),

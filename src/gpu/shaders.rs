@@ -2,7 +2,7 @@
 //! carries the precision and every constant Rust and WGSL share (defined here only): the
 //! workgroup size, the array bounds, and the binding index of every buffer.
 
-use super::Precision;
+use super::precision::Precision;
 
 /// Threads per workgroup of every kernel.
 pub const WG_SIZE: u32 = 64;

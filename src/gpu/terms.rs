@@ -1,9 +1,10 @@
 //! Runs one WGSL physics term per test case through the entry points of `shaders/terms.wgsl`, so
 //! that tests compare each term with its CPU twin on the same inputs.
 
+use super::context::GpuContext;
 use super::layout::{self, GlobalValues, TestCounts};
+use super::precision::Precision;
 use super::shaders::{self, WG_SIZE};
-use super::{GpuContext, Precision};
 use crate::line::LineParams;
 use crate::physics::seabed::SeabedParams;
 use crate::vec3::V3;

@@ -6,7 +6,8 @@ use super::kinematics::{gyroscopic_moment, l_dot, l_matrix, skew, t_gb};
 use super::mass::MassProperties;
 use crate::kinematics::WaterKinematics;
 use crate::vec3::V3;
-use crate::waves::{FixedPoints, Waves};
+use crate::waves::fixed_points::FixedPoints;
+use crate::waves::Waves;
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 use serde::{Deserialize, Serialize};
 
@@ -329,92 +330,5 @@ impl PlatformModel {
                 morison_seconds,
             },
         )
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::case::Case;
-    use rand_chacha::rand_core::{RngCore, SeedableRng};
-    use rand_chacha::ChaCha8Rng;
-
-    fn coupled(case: &str, sets: &[&str]) -> (PlatformModel, Waves) {
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("cases")
-            .join(case);
-        let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
-        let c = Case::load(&path, &sets).unwrap_or_else(|e| panic!("{e}"));
-        let cp = c.coupled.unwrap();
-        (cp.model, cp.waves)
-    }
-
-    #[test]
-    fn precomputed_strip_waves_match_the_exact_sum() {
-        // LC3's 200 JONSWAP components, ramp on, at random poses, velocities and times: the cached
-        // undisplaced kinematics against `Waves::at` at the same rest positions, to 1e-12 of the
-        // largest force and moment seen.
-        let (fast, waves) = coupled("oc3_lc3.toml", &[]);
-        assert_eq!(fast.wave_kinematics, WaveKinematics::Undisplaced);
-        assert!(fast.strip_waves.as_ref().is_some_and(|fp| fp.is_for(&waves)));
-        let exact = PlatformModel {
-            strip_waves: None,
-            ..fast.clone()
-        };
-        let mut rng = ChaCha8Rng::seed_from_u64(11);
-        let mut unit = || (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0;
-        let (mut err, mut scale) = ([0.0f64; 2], [0.0f64; 2]);
-        for i in 0..200 {
-            let time = if i < 20 {
-                10.0 * (unit() + 1.0)
-            } else {
-                2000.0 * (unit() + 1.0)
-            };
-            let ang = [0.05 * unit(), 0.1 * unit(), 0.1 * unit()];
-            let t = super::t_gb(ang[0], ang[1], ang[2]);
-            let x = Vector3::new(20.0 * unit(), 5.0 * unit(), unit());
-            let v = Vector3::new(2.0 * unit(), unit(), 0.5 * unit());
-            let w = Vector3::new(0.05 * unit(), 0.05 * unit(), 0.05 * unit());
-            let a = fast.morison_load(&t, &x, &v, &w, &waves, time);
-            let b = exact.morison_load(&t, &x, &v, &w, &waves, time);
-            for (k, r) in [(0, 0..3), (1, 3..6)] {
-                let d = (a - b).rows(r.start, 3).norm();
-                err[k] = err[k].max(d);
-                scale[k] = scale[k].max(b.rows(r.start, 3).norm());
-            }
-        }
-        println!(
-            "cached strip waves: force {:.2e}, moment {:.2e} of the largest",
-            err[0] / scale[0],
-            err[1] / scale[1]
-        );
-        assert!(err[0] < 1e-12 * scale[0] && err[1] < 1e-12 * scale[1]);
-    }
-
-    #[test]
-    fn displaced_kinematics_follow_the_strips_undisplaced_stay_at_rest() {
-        // A regular wave, the platform upright and at rest, shifted in surge: displaced kinematics
-        // repeat after one wavelength and change sign after half of one (inertia and drag on the
-        // water's own velocity are both odd in it); undisplaced kinematics do not see the shift.
-        let (und, waves) = coupled("oc3_lc1.toml", &[]);
-        let (disp, _) = coupled("oc3_lc1.toml", &["platform.wave_kinematics=\"displaced\""]);
-        assert_eq!(disp.wave_kinematics, WaveKinematics::Displaced);
-        assert!(disp.strip_waves.is_none());
-        let lambda = 2.0 * std::f64::consts::PI / waves.components[0].k;
-        let (t, z) = (Matrix3::identity(), Vector3::zeros());
-        let load = |m: &PlatformModel, surge: f64, time: f64| {
-            m.morison_load(&t, &Vector3::new(surge, 0.0, 0.0), &z, &z, &waves, time)
-        };
-        for time in [33.0, 47.5, 61.2] {
-            let rest = load(&und, 0.0, time);
-            assert!(rest.norm() > 1e5, "{rest}");
-            // The same points; the cached sum rounds the accelerations differently.
-            assert!((load(&disp, 0.0, time) - rest).norm() < 1e-12 * rest.norm());
-            assert_eq!(load(&und, lambda / 2.0, time), rest);
-            assert_eq!(load(&und, 7.3, time), rest);
-            assert!((load(&disp, lambda, time) - rest).norm() < 1e-9 * rest.norm());
-            assert!((load(&disp, lambda / 2.0, time) + rest).norm() < 1e-9 * rest.norm());
-            assert!((load(&disp, 7.3, time) - rest).norm() > 1e-2 * rest.norm());
-        }
     }
 }

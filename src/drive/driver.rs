@@ -1,0 +1,108 @@
+//! What a driver is (a batch of realizations that advances one coupling step at a time and
+//! reports its rows), the one loop that runs any of them, and what every driver shares: the
+//! fairlead positions of a pose and the static state a case starts from.
+
+use super::channels::{Frame, Layout};
+use crate::backend::LineBackend;
+use crate::case::Case;
+use crate::motion::Pose;
+use crate::statics::{self, Statics};
+use crate::vec3::V3;
+use crate::Error;
+
+/// Wall time of the parts of a coupled step [s].
+#[derive(Clone, Copy, Debug, Default)]
+pub struct CoupledTimings {
+    pub platform: f64,
+    pub platform_morison: f64,
+    pub mooring: f64,
+}
+
+/// A batch of realizations that advances one coupling step at a time and reports its rows.
+pub trait Driver: Send {
+    /// The channels of its rows.
+    fn layout(&self) -> &Layout;
+    /// Realizations it advances.
+    fn realizations(&self) -> usize;
+    /// Coupling steps done.
+    fn steps_done(&self) -> usize;
+    /// The line backend.
+    fn backend(&self) -> &dyn LineBackend;
+    /// One coupling step of every realization.
+    fn step(&mut self) -> Result<(), Error>;
+    /// Realization `r`'s row at the current time.
+    fn frame(&self, r: usize) -> Frame<'_>;
+    /// Wall time of the platform and line parts (coupled runs).
+    fn timings(&self) -> Option<CoupledTimings> {
+        None
+    }
+}
+
+/// Fairlead positions of every line at `pose`.
+pub fn fairleads(case: &Case, pose: &Pose, out: &mut [V3]) {
+    for (o, p) in out.iter_mut().zip(&case.system.lines) {
+        *o = pose.to_global(p.fairlead_body);
+    }
+}
+
+/// The pose the case starts from: the initial offsets of a coupled case, else the motion at 0.
+pub fn initial_pose(case: &Case) -> Pose {
+    match &case.coupled {
+        Some(cp) => Pose::from_dofs_deg(cp.initial),
+        None => case.motion.pose_at(0.0),
+    }
+}
+
+/// Static solution at the case's initial pose.
+pub fn initial_statics(case: &Case) -> Result<Statics, Error> {
+    statics::solve(&case.system, &initial_pose(case), &case.water, &case.statics)
+}
+
+/// Warns on stderr for every line whose dynamic relaxation stopped before the tolerance.
+pub fn warn_unconverged(case: &Case, st: &Statics) {
+    for (i, l) in st.lines.iter().enumerate() {
+        if !l.converged {
+            eprintln!(
+                "warning: line {}: dynamic relaxation stopped at {:.0} s pseudo time with node speed {:.2e} m/s above the tolerance {:.1e} m/s (raise statics.max_time)",
+                i + 1, l.relaxation_time, l.residual_speed, case.statics.tolerance
+            );
+        }
+    }
+}
+
+/// Where a row goes: `sink(realization, time, row)`.
+pub type RowSink<'a> = dyn FnMut(usize, f64, &[f64]) -> Result<(), Error> + 'a;
+
+/// Runs `driver` from where it is to the end of the case: every `output_every` steps each
+/// realization's row goes to `sink(r, t, row)`, and `tick(steps done)` follows every step. The
+/// row at t = 0 goes first when nothing has run yet. Returns the failure that stopped it early,
+/// if one did (an error of `sink` is returned as the error).
+pub fn run_loop(
+    driver: &mut dyn Driver,
+    case: &Case,
+    sink: &mut RowSink<'_>,
+    tick: &mut dyn FnMut(usize),
+) -> Result<Option<Error>, Error> {
+    let mut row = vec![0.0; driver.layout().len()];
+    let mut emit = |d: &dyn Driver, row: &mut [f64]| -> Result<(), Error> {
+        let t = d.steps_done() as f64 * case.dt;
+        for r in 0..d.realizations() {
+            d.layout().fill(&d.frame(r), row);
+            sink(r, t, row)?;
+        }
+        Ok(())
+    };
+    if driver.steps_done() == 0 {
+        emit(driver, &mut row)?;
+    }
+    for n in driver.steps_done()..case.coupling_steps() {
+        if let Err(e) = driver.step() {
+            return Ok(Some(e));
+        }
+        if (n + 1) % case.output_every == 0 {
+            emit(driver, &mut row)?;
+        }
+        tick(n + 1);
+    }
+    Ok(None)
+}

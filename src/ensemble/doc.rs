@@ -1,0 +1,89 @@
+//! `ensemble.json`, typed, and the outputs made from the records alone: `realizations.csv`, the
+//! statistics and the plots.
+
+use super::files::{read_json, write_json};
+use super::plan::Plan;
+use super::plots;
+use super::record::Record;
+use super::summary::{self, Statistics};
+use crate::output::write_atomic;
+use crate::Error;
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+
+/// How an ensemble's outputs were made: one run, or a merge of shards.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct EnsembleRun {
+    pub version: String,
+    /// The shards a merge read.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub merged_from: Option<Vec<String>>,
+    /// The line backend of a run (`cpu f64, 2 threads`, `gpu f32, batches of up to 4096`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub backend: Option<String>,
+    /// The shards' backends, for a merge.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub backends: Option<Vec<Option<String>>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub adapter: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub precision: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub realizations_run: Option<usize>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub realizations_resumed: Option<usize>,
+    /// Realizations of a merge's range that no shard holds.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub missing_realizations: Option<Vec<usize>>,
+    pub wall_seconds: f64,
+    pub simulated_seconds: f64,
+    pub realization_seconds_per_wall_second: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub total_wall_seconds: Option<f64>,
+}
+
+/// `ensemble.json`.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct EnsembleDoc {
+    pub plan: Plan,
+    #[serde(flatten)]
+    pub statistics: Statistics,
+    /// The plots written, relative to the output folder.
+    pub plots: Vec<String>,
+    pub run: EnsembleRun,
+}
+
+impl EnsembleDoc {
+    /// Reads an `ensemble.json`.
+    pub fn read(path: &Path) -> Result<EnsembleDoc, Error> {
+        read_json(path)
+    }
+}
+
+/// Writes `realizations.csv`, `ensemble.json` (statistics from `records`, plus `run`) and the
+/// plots into `dir`; returns ensemble.json.
+pub fn write_outputs(dir: &Path, plan: &Plan, records: &[Record], run: EnsembleRun) -> Result<EnsembleDoc, Error> {
+    let keys: Vec<String> = plan.vary.iter().map(|v| v.key.clone()).collect();
+    write_atomic(
+        &dir.join("realizations.csv"),
+        summary::realizations_csv(records, &keys).as_bytes(),
+    )?;
+    // The time-series plot uses the first kept realization of the range.
+    let series = std::fs::read_dir(dir.join("series")).ok().and_then(|rd| {
+        let mut v: Vec<PathBuf> = rd.filter_map(|e| e.ok().map(|e| e.path())).collect();
+        v.sort();
+        v.into_iter().find(|p| p.join("timeseries.csv").exists())
+    });
+    let plots = plots::write_all(dir, records, plan.fatigue.range_bin, series.as_deref())?;
+    let doc = EnsembleDoc {
+        plan: plan.clone(),
+        statistics: summary::statistics(records, plan.window, plan.hs_target),
+        plots: plots
+            .iter()
+            .map(|p| p.strip_prefix(dir).unwrap_or(p).display().to_string())
+            .collect(),
+        run,
+    };
+    write_json(&dir.join("ensemble.json"), &doc)?;
+    Ok(doc)
+}
