@@ -5,16 +5,25 @@
 //! vfmoor: mooring-line dynamics of floating offshore wind turbines by the vector form intrinsic
 //! finite element (VFIFE) method.
 //!
-//! Where things live:
-//! - [`case`]: the TOML input, `--set` overrides and validation;
-//! - [`physics`]: one file per line-physics term (internal force, Morison, seabed, update), the CPU
-//!   twins of the WGSL kernels;
-//! - [`line`]: line parameters, batched state, the stepping kernel, catenary and stable step;
-//! - [`kinematics`]: water velocity and acceleration at the nodes;
-//! - [`motion`]: platform pose and prescribed motion;
-//! - [`backend`]: the line-solver interface and its CPU implementation;
-//! - [`statics`]: the static solution; [`run`]: the time loop; [`output`]: CSV, statistics, JSON;
-//! - [`bench`]: throughput measurement.
+//! Where things live, by layer (a module imports only from its own layer or below, and no two
+//! modules import each other; `tests/layers.rs` checks both):
+//!
+//! 1. [`error`], [`vec3`]: errors that name the file, the key and the fix; 3-vectors.
+//! 2. [`physics`]: one file per line-physics term (internal force, Morison, seabed, update), the
+//!    CPU twins of the WGSL functions in `shaders/`.
+//! 3. [`line`]: line parameters, batched state, the CPU stepping kernel, the catenary and the
+//!    stable step; [`kinematics`]: the water at the nodes; [`waves`]: Airy and JONSWAP seas.
+//! 4. [`motion`]: the platform pose and prescribed motion; [`platform`]: the 6-DOF floating
+//!    platform; [`statics`]: the static solution; [`stats`]: rainflow, fatigue, Gumbel fits;
+//!    [`output`]: streamed CSV, running statistics, atomic files; [`plot`]: PNG plots.
+//! 5. [`backend`]: the line-solver interface, its choices and the CPU backend; [`gpu`]: the GPU
+//!    backend (wgpu and WGSL).
+//! 6. [`case`]: the TOML input, `--set` overrides, validation and the resolved case.
+//! 7. [`drive`]: the time loop of prescribed-motion and coupled runs, the backend factory, the
+//!    output channels and `summary.json`.
+//! 8. [`ensemble`]: Monte Carlo ensembles; [`bench`]: throughput measurement.
+//!
+//! The command line (`src/main.rs`) sits on top.
 
 pub mod backend;
 pub mod bench;

@@ -1,6 +1,7 @@
-//! Line physics, one term per file, each the CPU (f64) twin of a future WGSL kernel of the same name
-//! in `shaders/` (method.md section 1). The terms are pure functions of the node and element state so
-//! that the stepping kernel ([`crate::line::kernel`]), the statics and the tests share one definition.
+//! Line physics, one term per file, each the CPU (f64) twin of the WGSL function of the same name
+//! in the `shaders/` file of the same name (method.md section 1); `tests/gpu_terms.rs` compares the
+//! two. The terms are pure functions of the node and element state so that the stepping kernel
+//! ([`crate::line::kernel`]), the statics and the tests share one definition.
 
 pub mod internal_force;
 pub mod morison;
