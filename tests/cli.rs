@@ -118,6 +118,10 @@ fn run_writes_streamed_csv_and_summary_with_overrides() {
     }
     assert_eq!(run["steps"].as_u64(), Some(500));
     assert_eq!(run["status"], "completed");
+    // The typed summary reads the file and writes it back the same: no field is lost.
+    let typed = vfmoor::drive::summary::RunSummary::read(&out.join("summary.json")).unwrap();
+    assert_eq!(typed.run.steps, 500);
+    assert_eq!(serde_json::to_value(&typed).unwrap(), s);
     assert!(run["backend"].as_str().unwrap().starts_with("cpu"));
     assert_eq!(run["version"], env!("CARGO_PKG_VERSION"));
     // 20 segments on line 1: 21 + 31 + 31 nodes.

@@ -173,6 +173,10 @@ fn shards_merge_into_the_single_run_and_a_killed_run_resumes_to_it() {
         read(&single.join("realizations.csv"))
     );
     assert_eq!(stats_of(&m), stats_of(&doc));
+    // ensemble.json reads back into what was written, for a run and for a merge (typed both
+    // ways: the console and merge read fields).
+    assert_eq!(EnsembleDoc::read(&single.join("ensemble.json")).unwrap(), doc);
+    assert_eq!(EnsembleDoc::read(&merged.join("ensemble.json")).unwrap(), m);
     // Overlapping shards are refused, naming the realization.
     let err = merge(&[a.clone(), a.clone()], &tmp.path().join("bad"))
         .unwrap_err()

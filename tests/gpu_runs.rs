@@ -93,6 +93,20 @@ fn max_rel(a: &[Vec<f64>], b: &[Vec<f64>]) -> f64 {
 }
 
 #[test]
+fn pipelines_are_compiled_once_per_device_and_precision() {
+    // Every backend of a context (each ensemble batch, each rerun) takes the cached pipelines.
+    let Some(ctx) = gpu() else { return };
+    let p = Precision::F32;
+    let a = ctx.pipelines(p).unwrap();
+    let case = case("oc3_mooring.toml", &[]);
+    let _b = gpu_backend(&ctx, &case, 2, opts(p));
+    assert!(Arc::ptr_eq(&a, &ctx.pipelines(p).unwrap()));
+    if ctx.adapter.shader_f64 {
+        assert!(!Arc::ptr_eq(&a, &ctx.pipelines(Precision::F64).unwrap()));
+    }
+}
+
+#[test]
 fn case_b_60_s_matches_the_cpu_path() {
     let Some(ctx) = gpu() else { return };
     let case = case("oc3_mooring.toml", &[]);
