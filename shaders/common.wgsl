@@ -48,15 +48,17 @@ struct Globals {
     inv_h: real,
     t0: real,
     seabed_z: real,
-    // seabed stiffness [Pa/m], damping [Pa s/m], friction coefficient [-], friction velocity [m/s]
+    // seabed stiffness [Pa/m], damping [Pa s/m], friction coefficient [-], friction anchor
+    // stiffness [Pa/m]
     seabed_stiffness: real,
     seabed_damping: real,
     seabed_friction: real,
-    seabed_friction_velocity: real,
+    seabed_shear_stiffness: real,
     // the kinematics' time t_kin - t_epoch and t_kin [s] (see airy_at)
     wave_dt: real,
     wave_t: real,
-    _pad0: real,
+    // friction anchor damping [Pa s/m]
+    seabed_shear_damping: real,
     _pad1: real,
 }
 

@@ -1,60 +1,44 @@
-// Seabed contact with smoothed Coulomb friction (method.md section 1, Eqs. 59-60). CPU twin:
-// src/physics/seabed.rs. `gap` is the node's height above the seabed (z - z_bot).
+// Seabed contact with stick-slip Coulomb friction (method.md section 1, Eqs. 59-60). CPU twin:
+// src/physics/seabed.rs, which states the model. `gap` is the node's height above the seabed
+// (z - z_bot); `ext` its horizontal offset from its friction anchor.
 
 struct SeabedParams {
     stiffness: real,
     damping: real,
     friction: real,
-    friction_velocity: real,
+    shear_stiffness: real,
+    shear_damping: real,
 }
 
 fn seabed_params(g: Globals) -> SeabedParams {
-    return SeabedParams(g.seabed_stiffness, g.seabed_damping, g.seabed_friction, g.seabed_friction_velocity);
+    return SeabedParams(g.seabed_stiffness, g.seabed_damping, g.seabed_friction, g.seabed_shear_stiffness, g.seabed_shear_damping);
 }
 
-// e^y - 1 for |y| <= 1 by its Taylor series (to y^18 / 18!, below 1e-17): exact near 0.
-fn expm1_small(y: real) -> real {
-    var term = y;
-    var sum = y;
-    for (var k = 2; k <= 18; k++) {
-        term = term * y / real(k);
-        sum = sum + term;
-    }
-    return sum;
+// The force on the node and its offset from its anchor after this step.
+struct SeabedContact {
+    force: vec3<real>,
+    ext: vec2<real>,
 }
 
-// tanh for f32 and f64 alike (SPIR-V has no 64-bit tanh or exp): expm1 near zero, otherwise
-// e^(-2|x|) as (e^(-2|x|/64))^64; saturated beyond |x| = 20.
-fn tanh_r(x: real) -> real {
-    let ax = abs(x);
-    var t = real(1.0);
-    if (ax < 0.5) {
-        let em = expm1_small(-2.0 * ax);
-        t = -em / (2.0 + em);
-    } else if (ax < 20.0) {
-        var e = 1.0 + expm1_small(-2.0 * ax / 64.0);
-        for (var k = 0; k < 6; k++) {
-            e = e * e;
-        }
-        t = (1.0 - e) / (1.0 + e);
-    }
-    return select(t, -t, x < 0.0);
-}
-
-fn seabed_force(gap: real, v: vec3<real>, area: real, sb: SeabedParams) -> vec3<real> {
+fn seabed_force(gap: real, v: vec3<real>, ext: vec2<real>, area: real, sb: SeabedParams) -> SeabedContact {
+    let none = vec2<real>(0.0, 0.0);
     if (gap >= 0.0) {
-        return vec3<real>(0.0, 0.0, 0.0);
+        return SeabedContact(vec3<real>(0.0, 0.0, 0.0), none);
     }
     let normal = area * (-sb.stiffness * gap - sb.damping * v.z);
     let fz = max(normal, 0.0);
-    var f = vec3<real>(0.0, 0.0, fz);
-    if (sb.friction > 0.0 && fz > 0.0) {
-        let vh = sqrt(v.x * v.x + v.y * v.y);
-        if (vh > 0.0) {
-            let scale = -sb.friction * fz * tanh_r(vh / sb.friction_velocity) / vh;
-            f.x = scale * v.x;
-            f.y = scale * v.y;
-        }
+    if (fz <= 0.0 || sb.friction <= 0.0) {
+        return SeabedContact(vec3<real>(0.0, 0.0, fz), none);
     }
-    return f;
+    let ks = area * sb.shear_stiffness;
+    let cs = area * sb.shear_damping;
+    let f = -ks * ext - cs * v.xy;
+    let trial = sqrt(f.x * f.x + f.y * f.y);
+    let limit = sb.friction * fz;
+    if (trial <= limit) {
+        return SeabedContact(vec3<real>(f, fz), ext);
+    }
+    // Sliding: mu N along the trial force; the anchor follows so that the spring carries it.
+    let fs = f * (limit / trial);
+    return SeabedContact(vec3<real>(fs, fz), -fs / ks);
 }

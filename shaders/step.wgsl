@@ -16,7 +16,8 @@
 // nodes_per_realization node references (x, y, z - z_bot, line index), then
 // elems_per_realization reference element vectors (xyz, line index).
 @group(0) @binding(B_REFS) var<storage, read> refs: array<vec4<real>>;
-// two per node: displacement from its reference, increment x^n - x^{n-1}
+// two per node: displacement from its reference (xyz) with the x of its friction anchor from the
+// reference (w), and the increment x^n - x^{n-1} (xyz) with the anchor's y (w)
 @group(0) @binding(B_NODES) var<storage, read_write> nodes: array<vec4<real>>;
 // two per element: state (sigma, length, 0, 0), force (e, tension + damping)
 @group(0) @binding(B_ELEMS) var<storage, read_write> elems: array<vec4<real>>;
@@ -25,7 +26,8 @@
 @group(0) @binding(B_FAIR) var<storage, read> fair: array<vec4<real>>;
 // two per line instance: fairlead force and anchor tension; anchor force and top tension
 @group(0) @binding(B_OUT) var<storage, read_write> out: array<vec4<real>>;
-// 0: set when a value became non-finite, 1: lowest such node (global index), 2: lowest substep
+// 0: set when a value became non-finite, 1: the first such event, substep * nodes_total + node
+// (the lowest node of the earliest substep: one key, so node and substep name the same event)
 @group(0) @binding(B_FLAGS) var<storage, read_write> flags: array<atomic<u32>, 4>;
 
 // Seas: per sea a header and wave_count components (see airy_at in kinematics.wgsl).
@@ -45,8 +47,7 @@ struct Substep {
 
 fn raise_flag(node: u32, m: u32) {
     atomicMax(&flags[0], 1u);
-    atomicMin(&flags[1], node);
-    atomicMin(&flags[2], m);
+    atomicMin(&flags[1], m * counts.nodes_total + node);
 }
 
 // Fairlead displacement at the fraction s of the coupling step: the parabola through t_{n-1}, t_n
@@ -66,8 +67,15 @@ fn node_water(g: Globals, gn: u32, pos: vec3<real>) -> WaterKin {
     return water_at(g, pos);
 }
 
-// Increment x^{n+1} - x^n of an interior node from its state and its two elements' forces.
-fn node_increment(p: LineReal, g: Globals, gn: u32, node_ref: vec4<real>, disp: vec3<real>, incr: vec3<real>, lo: vec4<real>, hi: vec4<real>) -> vec3<real> {
+// A node's step: the increment x^{n+1} - x^n and its friction anchor (from its reference) after it.
+struct NodeStep {
+    incr: vec3<real>,
+    anchor: vec2<real>,
+}
+
+// The step of an interior node from its state (displacement, increment and friction anchor, all
+// from its reference) and its two elements' forces.
+fn node_increment(p: LineReal, g: Globals, gn: u32, node_ref: vec4<real>, disp: vec3<real>, incr: vec3<real>, anchor: vec2<real>, lo: vec4<real>, hi: vec4<real>) -> NodeStep {
     let h = g.h;
     let v = incr * g.inv_h;
     let gap = node_ref.z + disp.z;
@@ -81,8 +89,9 @@ fn node_increment(p: LineReal, g: Globals, gn: u32, node_ref: vec4<real>, disp: 
     // Two halves of the wet weight w l0.
     f.z = f.z - 0.5 * p.wet_weight * p.l0 - 0.5 * p.wet_weight * p.l0;
     let added = add_added_mass_share(add_added_mass_share(sym3_zero(), lo.xyz, c), hi.xyz, c);
-    f = f + seabed_force(gap, v, 2.0 * p.contact_area_share, seabed_params(g));
-    return central_difference_increment(incr, f, p.node_mass, added, p.xi, h);
+    let sb = seabed_force(gap, v, disp.xy - anchor, 2.0 * p.contact_area_share, seabed_params(g));
+    f = f + sb.force;
+    return NodeStep(central_difference_increment(incr, f, p.node_mass, added, p.xi, h), disp.xy - sb.ext);
 }
 
 // Where line instance `inst` (realization-major, then line) sits in the buffers.
@@ -154,19 +163,20 @@ fn step_wg(@builtin(workgroup_id) wid: vec3<u32>, @builtin(num_workgroups) nwg: 
         workgroupBarrier();
         for (var j = lid + 1u; j < n; j += WG_SIZE) {
             let node_ref = refs[info.node_offset + j];
-            let dnew = node_increment(p, g, nb + j, node_ref, wd[j].xyz, wi[j].xyz, we[j - 1u], we[j]);
-            let disp = wd[j].xyz + dnew;
+            let anchor = vec2<real>(wd[j].w, wi[j].w);
+            let s = node_increment(p, g, nb + j, node_ref, wd[j].xyz, wi[j].xyz, anchor, we[j - 1u], we[j]);
+            let disp = wd[j].xyz + s.incr;
             if (!finite3(disp)) {
                 raise_flag(nb + j, m);
             }
-            wd[j] = vec4<real>(disp, 0.0);
-            wi[j] = vec4<real>(dnew, 0.0);
+            wd[j] = vec4<real>(disp, s.anchor.x);
+            wi[j] = vec4<real>(s.incr, s.anchor.y);
         }
         if (lid == 0u) {
             let fl = fair_at(inst, real(m + 1u) / real(k));
-            wi[n] = vec4<real>(fl - wd[n].xyz, 0.0);
-            wd[n] = vec4<real>(fl, 0.0);
-            wi[0] = vec4<real>(0.0, 0.0, 0.0, 0.0);
+            wi[n] = vec4<real>(fl - wd[n].xyz, wi[n].w);
+            wd[n] = vec4<real>(fl, wd[n].w);
+            wi[0] = vec4<real>(0.0, 0.0, 0.0, wi[0].w);
         }
         workgroupBarrier();
     }
@@ -214,27 +224,29 @@ fn nodes_pass(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgr
     let info = infos[l];
     let j = ln - info.node_offset;
     let n = info.segments;
-    let disp = nodes[2u * gn].xyz;
+    let d4 = nodes[2u * gn];
+    let i4 = nodes[2u * gn + 1u];
+    let disp = d4.xyz;
     if (j == 0u) {
-        nodes[2u * gn + 1u] = vec4<real>(0.0, 0.0, 0.0, 0.0);
+        nodes[2u * gn + 1u] = vec4<real>(0.0, 0.0, 0.0, i4.w);
         return;
     }
     let m = substep.m;
     if (j == n) {
         let inst = r * counts.lines_per_realization + l;
         let fl = fair_at(inst, real(m + 1u) / real(counts.substeps));
-        nodes[2u * gn] = vec4<real>(fl, 0.0);
-        nodes[2u * gn + 1u] = vec4<real>(fl - disp, 0.0);
+        nodes[2u * gn] = vec4<real>(fl, d4.w);
+        nodes[2u * gn + 1u] = vec4<real>(fl - disp, i4.w);
         return;
     }
     let ge = r * counts.elems_per_realization + info.elem_offset + j;
-    let dnew = node_increment(lines[l], globals, gn, node_ref, disp, nodes[2u * gn + 1u].xyz, elems[2u * (ge - 1u) + 1u], elems[2u * ge + 1u]);
-    let x = disp + dnew;
+    let s = node_increment(lines[l], globals, gn, node_ref, disp, i4.xyz, vec2<real>(d4.w, i4.w), elems[2u * (ge - 1u) + 1u], elems[2u * ge + 1u]);
+    let x = disp + s.incr;
     if (!finite3(x)) {
         raise_flag(gn, m);
     }
-    nodes[2u * gn] = vec4<real>(x, 0.0);
-    nodes[2u * gn + 1u] = vec4<real>(dnew, 0.0);
+    nodes[2u * gn] = vec4<real>(x, s.anchor.x);
+    nodes[2u * gn + 1u] = vec4<real>(s.incr, s.anchor.y);
 }
 
 // Net forces at the ends of each line at the end of the coupling step (CPU twin: end_forces in
@@ -255,8 +267,10 @@ fn end_forces(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgr
     let er = slot.er;
     let inv_h = g.inv_h;
     // Top element (copy of its state: evaluating must not advance it).
-    let dn = nodes[2u * (nb + n)].xyz;
-    let vn = nodes[2u * (nb + n) + 1u].xyz * inv_h;
+    let dn4 = nodes[2u * (nb + n)];
+    let in4 = nodes[2u * (nb + n) + 1u];
+    let dn = dn4.xyz;
+    let vn = in4.xyz * inv_h;
     let d_top = refs[er + n - 1u].xyz + dn - nodes[2u * (nb + n - 1u)].xyz;
     var st_top = elems[2u * (eb + n - 1u)].xy;
     let top = element_force(p, d_top, nodes[2u * (nb + n - 1u) + 1u].xyz * inv_h, vn, &st_top);
@@ -269,7 +283,7 @@ fn end_forces(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgr
     var f = -(top.xyz * top.w);
     f = f + drag_share(w.velocity - vn, top.xyz, c) + fluid_inertia_share(w.acceleration, top.xyz, c);
     f.z = f.z - 0.5 * p.wet_weight * p.l0;
-    f = f + seabed_force(gap, vn, p.contact_area_share, seabed_params(g));
+    f = f + seabed_force(gap, vn, dn.xy - vec2<real>(dn4.w, in4.w), p.contact_area_share, seabed_params(g)).force;
     // Bottom element.
     let d_bot = refs[er].xyz + nodes[2u * (nb + 1u)].xyz - nodes[2u * nb].xyz;
     var st_bot = elems[2u * eb].xy;

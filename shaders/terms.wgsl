@@ -67,7 +67,8 @@ fn test_morison(@builtin(global_invocation_id) gid: vec3<u32>) {
     test_out[c * OUT_STRIDE + 3u] = vec4<real>(m.o, 0.0);
 }
 
-// in: (gap, contact area, x for tanh, 0), v -> out: seabed force, (tanh(x), 0, 0, 0)
+// in: (gap, contact area, 0, 0), v, (offset from the friction anchor, 0, 0) -> out: seabed force,
+// (offset after the step, 0, 0)
 @compute @workgroup_size(WG_SIZE)
 fn test_seabed(@builtin(global_invocation_id) gid: vec3<u32>) {
     let c = gid.x;
@@ -76,8 +77,9 @@ fn test_seabed(@builtin(global_invocation_id) gid: vec3<u32>) {
     }
     let b = c * IN_STRIDE;
     let a = test_in[b];
-    test_out[c * OUT_STRIDE] = vec4<real>(seabed_force(a.x, test_in[b + 1u].xyz, a.y, seabed_params(globals)), 0.0);
-    test_out[c * OUT_STRIDE + 1u] = vec4<real>(tanh_r(a.z), 0.0, 0.0, 0.0);
+    let s = seabed_force(a.x, test_in[b + 1u].xyz, test_in[b + 2u].xy, a.y, seabed_params(globals));
+    test_out[c * OUT_STRIDE] = vec4<real>(s.force, 0.0);
+    test_out[c * OUT_STRIDE + 1u] = vec4<real>(s.ext, 0.0, 0.0);
 }
 
 // in: d_prev, force, (mass, xi, h, 0), added diagonal, added off-diagonal -> out: increment

@@ -185,6 +185,15 @@ fn main() {
     }
 }
 
+/// Loads a case and says its notes (what it asks for that is used differently) on stderr.
+fn load_case(path: &std::path::Path, sets: &[String]) -> Result<Case> {
+    let c = Case::load(path, sets)?;
+    for n in &c.notes {
+        eprintln!("note: {n}");
+    }
+    Ok(c)
+}
+
 fn parse_offset(s: &str) -> Result<[f64; 6]> {
     let v: Vec<f64> = s
         .split(',')
@@ -246,7 +255,7 @@ fn real_main() -> Result<()> {
     let cli = Cli::parse();
     match cli.cmd {
         Cmd::Check { case, sets } => {
-            let c = Case::load(&case, &sets)?;
+            let c = load_case(&case, &sets)?;
             print!("{}", vfmoor::case::describe(&c));
         }
         Cmd::Statics {
@@ -255,7 +264,7 @@ fn real_main() -> Result<()> {
             json,
             sets,
         } => {
-            let c = Case::load(&case, &sets)?;
+            let c = load_case(&case, &sets)?;
             let dofs = match offset {
                 Some(s) => parse_offset(&s)?,
                 None => c.motion.dofs_at(0.0),
@@ -276,7 +285,7 @@ fn real_main() -> Result<()> {
             sets,
             quiet,
         } => {
-            let c = Case::load(&case, &sets)?;
+            let c = load_case(&case, &sets)?;
             let opts = RunOptions {
                 out_dir: out.clone(),
                 stats_from,
@@ -386,7 +395,7 @@ fn real_main() -> Result<()> {
                 }
                 return Ok(());
             }
-            let c = Case::load(&case, &sets)?;
+            let c = load_case(&case, &sets)?;
             let threads = if threads.is_empty() {
                 let all = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1);
                 if all > 1 {

@@ -71,6 +71,9 @@ pub struct Statics {
     /// Node positions of all lines [m] (the state the dynamics start from).
     #[serde(skip)]
     pub positions: Vec<V3>,
+    /// Friction anchors of all nodes (x, y) [m]: what seabed friction holds at the end.
+    #[serde(skip)]
+    pub anchors: Vec<[f64; 2]>,
 }
 
 /// Initial node positions of one line: the analytic catenary where it applies (sinking line), else
@@ -172,6 +175,7 @@ pub fn solve(
     opts: &StaticsOptions,
 ) -> Result<Statics, Error> {
     let mut positions = Vec::with_capacity(sys.nodes_per_realization());
+    let mut anchors = Vec::with_capacity(sys.nodes_per_realization());
     let mut lines = Vec::with_capacity(sys.lines.len());
     let mut load = [0.0; 6];
     for (li, p) in sys.lines.iter().enumerate() {
@@ -218,12 +222,14 @@ pub fn solve(
             converged,
         });
         positions.extend_from_slice(&st.x);
+        anchors.extend_from_slice(&st.anchor);
     }
     Ok(Statics {
         pose_dofs: pose.to_dofs_deg(),
         lines,
         platform_load: load,
         positions,
+        anchors,
     })
 }
 

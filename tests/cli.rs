@@ -145,8 +145,8 @@ fn bad_input_exits_non_zero_with_one_message() {
 
 #[test]
 fn non_finite_run_names_line_node_and_time_and_keeps_the_output() {
-    // Normal drag 1e4 makes the lagged-velocity drag unstable at the automatic step (the stable
-    // step accounts for axial and seabed terms, not for velocity-dependent drag).
+    // A 10 ms mooring step, above the 6.06 ms seabed-contact limit, forced with
+    // stability_check = "warn": the explicit scheme goes unstable and the run stops.
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("r");
     let (ok, _, err) = vfmoor(&[
@@ -157,7 +157,9 @@ fn non_finite_run_names_line_node_and_time_and_keeps_the_output() {
         "--backend",
         "cpu",
         "--set",
-        "line_types.0.cd_normal=1e4",
+        "simulation.mooring_dt=0.01",
+        "--set",
+        "simulation.stability_check=warn",
         "--set",
         "simulation.duration=30",
         "--quiet",

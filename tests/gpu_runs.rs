@@ -309,8 +309,11 @@ fn both_kernels_and_chunking_agree() {
 #[test]
 fn the_non_finite_flag_names_the_node() {
     let Some(ctx) = gpu() else { return };
-    // Normal drag 1e4 makes the lagged-velocity drag unstable (as in tests/cli.rs for the CPU).
-    let case = case("oc3_mooring.toml", &["line_types.0.cd_normal=1e4"]);
+    // A mooring step above the stable limit, forced (as in tests/cli.rs for the CPU).
+    let case = case(
+        "oc3_mooring.toml",
+        &["simulation.mooring_dt=0.01", "simulation.stability_check=warn"],
+    );
     let mut b = gpu_backend(&ctx, &case, 1, opts(Precision::F32));
     let err = series(&case, &mut b, 30.0, &|_| 5.0).unwrap_err();
     println!("{err}");

@@ -49,7 +49,8 @@ fn seabed() -> SeabedParams {
         stiffness: 3.0e6,
         damping: 3.0e5,
         friction: 0.6,
-        friction_velocity: 1e-3,
+        shear_stiffness: 3.0e6,
+        shear_damping: 3.0e5,
     }
 }
 
@@ -183,42 +184,37 @@ fn seabed_matches_cpu() {
     let mut rng = Rng(3);
     let cases: Vec<_> = (0..CASES)
         .map(|i| {
-            // Above, exactly on, and below the seabed (up to 1 cm), sliding fast and slowly
-            // (inside the tanh's smooth range), and tanh arguments from -30 to 30.
+            // Above, exactly on, and below the seabed (up to 1 cm), at rest, creeping and
+            // sliding, held by the friction anchor (offsets well within mu N / k_s, 3 mm here)
+            // or pulled past it (up to 2 cm).
             let gap = match i % 5 {
                 0 => 0.0,
                 1 => rng.range(0.0, 0.01),
                 _ => rng.range(-0.01, 0.0),
             };
-            let vh = if i % 3 == 0 { 1e-3 } else { 1.0 };
-            let v = V3::new(rng.range(-vh, vh), rng.range(-vh, vh), rng.range(-0.02, 0.02));
-            let x = if i % 4 == 0 {
-                rng.range(-0.5, 0.5)
-            } else {
-                rng.range(-30.0, 30.0)
+            let vh = match i % 3 {
+                0 => 0.0,
+                1 => 1e-3,
+                _ => 1.0,
             };
-            [[gap, 0.09 * 30.0, x, 0.0], v4(v), [0.0; 4], [0.0; 4], [0.0; 4]]
+            let v = V3::new(rng.range(-vh, vh), rng.range(-vh, vh), rng.range(-0.02, 0.02));
+            let reach = if i % 2 == 0 { 1e-3 } else { 2e-2 };
+            let ext = [rng.range(-reach, reach), rng.range(-reach, reach), 0.0, 0.0];
+            [[gap, 0.09 * 30.0, 0.0, 0.0], v4(v), ext, [0.0; 4], [0.0; 4]]
         })
         .collect();
     for prec in precisions(&ctx) {
         let out = run_term(&ctx, prec, "test_seabed", &p, &sb, &cases).unwrap();
-        let (mut cf, mut gf, mut ct, mut gt) = (vec![], vec![], vec![], vec![]);
+        let (mut cf, mut gf, mut ce, mut ge) = (vec![], vec![], vec![], vec![]);
         for (c, o) in cases.iter().zip(&out) {
-            cf.push(seabed_force_gap(c[0][0], v3(c[1]), c[0][1], &sb));
+            let (f, e) = seabed_force_gap(c[0][0], v3(c[1]), [c[2][0], c[2][1]], c[0][1], &sb);
+            cf.push(f);
             gf.push(v3(o[0]));
-            // tanh: relative to its own value (scale 1 would hide errors near zero).
-            let t = c[0][2].tanh();
-            let g = o[1][0];
-            assert!(
-                (t - g).abs() <= tol(prec) * t.abs().max(1e-3),
-                "tanh({}) = {t} vs {g}",
-                c[0][2]
-            );
-            ct.push(V3::new(t, 0.0, 0.0));
-            gt.push(V3::new(g, 0.0, 0.0));
+            ce.push(V3::new(e[0], e[1], 0.0));
+            ge.push(V3::new(o[1][0], o[1][1], 0.0));
         }
         check("seabed: force", prec, &cf, &gf);
-        check("seabed: tanh", prec, &ct, &gt);
+        check("seabed: anchor offset", prec, &ce, &ge);
     }
 }
 

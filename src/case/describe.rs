@@ -49,10 +49,20 @@ pub fn describe(c: &Case) -> String {
             "    axial damping BA {:.4e} N s, internal damping xi {} 1/s, strain {:?}",
             p.ba, p.xi, p.strain
         );
+        let friction = if b.seabed_friction.is_finite() {
+            format!(", seabed friction {:.3} ms", 1e3 * b.seabed_friction)
+        } else {
+            String::new()
+        };
         let _ = writeln!(
             s,
-            "    stable step: axial wave {:.3} ms, with axial damping {:.3} ms, seabed contact {:.3} ms -> {:.3} ms ({term})",
-            1e3 * b.axial_wave, 1e3 * b.axial_damping, 1e3 * b.seabed_contact, 1e3 * lim
+            "    stable step: axial wave {:.3} ms, with axial damping {:.3} ms, seabed contact {:.3} ms{friction}, drag at {} m/s {:.3} ms -> {:.3} ms ({term})",
+            1e3 * b.axial_wave,
+            1e3 * b.axial_damping,
+            1e3 * b.seabed_contact,
+            crate::line::stability::DRAG_SPEED,
+            1e3 * b.drag,
+            1e3 * lim
         );
     }
     let m = &c.mooring;

@@ -44,6 +44,9 @@ pub struct Case {
     pub statics: StaticsOptions,
     /// The floating platform and its sea, for a coupled run.
     pub coupled: Option<Coupled>,
+    /// What the case asked for that is used differently or not at all, said once by every
+    /// command that loads it (on stderr).
+    pub notes: Vec<String>,
 }
 
 /// A coupled case: the platform model, the sea and the initial offsets.

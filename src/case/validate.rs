@@ -6,7 +6,7 @@ use super::ensemble::{check_vary_targets, validate_ensemble};
 use super::model::{Case, MooringStep};
 use super::motion::resolve_motion;
 use super::platform::resolve_coupled;
-use super::spec::{CaseFile, LineSpec, MooringDt, SimulationSpec};
+use super::spec::{CaseFile, LineSpec, MooringDt, SimulationSpec, StabilityCheck};
 use crate::kinematics::UniformCurrent;
 use crate::line::stability::{auto_substeps, stable_step, StepLimit};
 use crate::line::{Environment, LineGeometry, LineParams, LineType, MooringSystem};
@@ -41,7 +41,8 @@ pub fn validate(spec: CaseFile, file: &Path) -> Result<Case, Error> {
         .collect::<Result<Vec<_>, _>>()?;
     let system = MooringSystem::new(params, env, seabed);
     let sim = &spec.simulation;
-    let mooring = choose_mooring_step(&system, sim.dt, sim.mooring_dt, file)?;
+    let mut notes = vec![];
+    let mooring = choose_mooring_step(&system, sim, file, &mut notes)?;
     let statics = statics(&spec, file)?;
     let coupled = resolve_coupled(&spec, &env, file)?;
     validate_ensemble(&spec, file)?;
@@ -54,7 +55,15 @@ pub fn validate(spec: CaseFile, file: &Path) -> Result<Case, Error> {
             "remove [motion] (prescribed motion) or [platform] (coupled run)",
         ));
     }
+    if spec.seabed.friction_velocity.is_some() {
+        notes.push(format!(
+            "{}: `seabed.friction_velocity` is no longer used: seabed friction sticks below mu N and slides at it \
+             (README, Seabed); remove the key",
+            file.display()
+        ));
+    }
     Ok(Case {
+        notes,
         coupled,
         path: file.to_path_buf(),
         water: UniformCurrent { velocity: env.current },
@@ -116,18 +125,29 @@ fn seabed(spec: &CaseFile, file: &Path) -> Result<SeabedParams, Error> {
     non_negative(file, "seabed.stiffness", sb.stiffness, "contact stiffness kbot in Pa/m")?;
     non_negative(file, "seabed.damping", sb.damping, "contact damping cbot in Pa s/m")?;
     non_negative(file, "seabed.friction", sb.friction, "Coulomb coefficient")?;
-    positive(
+    let shear_stiffness = sb.shear_stiffness.unwrap_or(sb.stiffness);
+    let shear_damping = sb.shear_damping.unwrap_or(sb.damping);
+    if sb.friction > 0.0 {
+        positive(
+            file,
+            "seabed.shear_stiffness",
+            shear_stiffness,
+            "friction anchor stiffness per contact area in Pa/m (default: seabed.stiffness)",
+        )?;
+    }
+    non_negative(
         file,
-        "seabed.friction_velocity",
-        sb.friction_velocity,
-        "friction speed scale in m/s, e.g. 1e-3",
+        "seabed.shear_damping",
+        shear_damping,
+        "friction anchor damping per contact area in Pa s/m (default: seabed.damping)",
     )?;
     Ok(SeabedParams {
         z: -spec.environment.depth,
         stiffness: sb.stiffness,
         damping: sb.damping,
         friction: sb.friction,
-        friction_velocity: sb.friction_velocity,
+        shear_stiffness,
+        shear_damping,
     })
 }
 
@@ -267,10 +287,11 @@ fn statics(spec: &CaseFile, file: &Path) -> Result<StaticsOptions, Error> {
 /// The stable bound over all lines and the step to use.
 pub fn choose_mooring_step(
     sys: &MooringSystem,
-    dt: f64,
-    requested: MooringDt,
+    sim: &SimulationSpec,
     file: &Path,
+    notes: &mut Vec<String>,
 ) -> Result<MooringStep, Error> {
+    let (dt, requested) = (sim.dt, sim.mooring_dt);
     let (mut limit, mut term, mut line) = (f64::INFINITY, StepLimit::AxialWave, 0);
     for (i, p) in sys.lines.iter().enumerate() {
         let (l, t) = stable_step(p, &sys.seabed).limit();
@@ -296,15 +317,23 @@ pub fn choose_mooring_step(
                 dt / auto_k as f64
             );
             if h > limit {
-                return Err(Error::input(
-                    file,
-                    "simulation.mooring_dt",
-                    format!(
-                        "= {h} s is above the stable limit {limit:.4e} s of line {} (set by the {term})",
-                        line + 1
-                    ),
-                    suggestion,
-                ));
+                let problem = format!(
+                    "= {h} s is above the stable limit {limit:.4e} s of line {} (set by the {term})",
+                    line + 1
+                );
+                if sim.stability_check == StabilityCheck::Warn {
+                    notes.push(format!(
+                        "{}: `simulation.mooring_dt` {problem}; running it as asked (simulation.stability_check = \"warn\")",
+                        file.display()
+                    ));
+                } else {
+                    return Err(Error::input(
+                        file,
+                        "simulation.mooring_dt",
+                        problem,
+                        format!("{suggestion}; or set simulation.stability_check = \"warn\" to run it anyway"),
+                    ));
+                }
             }
             let k = (dt / h).round();
             if k < 1.0 || (k * h - dt).abs() > 1e-9 * dt {

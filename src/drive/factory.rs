@@ -151,7 +151,7 @@ pub fn cpu_backend(
     realizations: usize,
     water: Water<'_>,
 ) -> Result<Box<dyn LineBackend>, Error> {
-    let state = BatchState::at_rest(&case.system, &st.positions, realizations);
+    let state = BatchState::resting(&case.system, &st.positions, &st.anchors, realizations);
     let (h, k) = (case.mooring.h, case.mooring.substeps);
     let one = match water {
         Water::Each([w]) => Water::One(w),
@@ -216,7 +216,7 @@ pub fn gpu_backend(
             &one
         }
     };
-    let state = BatchState::at_rest(&case.system, &st.positions, realizations);
+    let state = BatchState::resting(&case.system, &st.positions, &st.anchors, realizations);
     let opts = GpuOptions {
         undisplaced_kinematics: case.kinematics() == KinematicsRefresh::Undisplaced,
         parabolic_fairleads: case.parabolic_fairleads(),

@@ -102,6 +102,9 @@ pub fn run(path: &Path, sets: &[String], opts: &EnsembleOptions) -> Result<Ensem
     let have: std::collections::BTreeSet<usize> = existing.iter().map(|r| r.realization).collect();
     let pending: Vec<usize> = range.clone().filter(|i| !have.contains(i)).collect();
     let case = &ens.base;
+    for n in &case.notes {
+        eprintln!("note: {n}");
+    }
     let st = crate::drive::initial_statics(case)?;
     crate::drive::warn_unconverged(case, &st);
     let target = factory::resolve(case, opts.backend, opts.precision, None)?;

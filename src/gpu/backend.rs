@@ -300,6 +300,8 @@ impl GpuBackend {
         if let Some(cap) = opts.max_realizations_per_chunk {
             per_chunk = per_chunk.min(cap.max(1));
         }
+        // The non-finite flag's key, substep * nodes + node, must fit a u32.
+        per_chunk = per_chunk.min((u32::MAX as usize / substeps.max(1) / npr.max(1)).max(1));
         let spec = ChunkSpec {
             prec,
             substeps,

@@ -13,7 +13,8 @@ use crate::line::MooringSystem;
 use crate::vec3::V3;
 use wgpu::util::DeviceExt;
 
-/// Initial value of a chunk's non-finite flag: raised, node, substep, unused.
+/// Initial value of a chunk's non-finite flag: raised, first event (substep * nodes + node),
+/// unused, unused.
 pub const FLAGS_INIT: [u32; 4] = [0, u32::MAX, u32::MAX, 0];
 
 const UNIFORM: wgpu::BufferUsages = wgpu::BufferUsages::UNIFORM.union(wgpu::BufferUsages::COPY_DST);
@@ -223,12 +224,15 @@ impl Chunk {
         for r in first..first + count {
             let x = &state.x[r * npr..(r + 1) * npr];
             let xp = &state.x_prev[r * npr..(r + 1) * npr];
+            let an = &state.anchor[r * npr..(r + 1) * npr];
+            // The friction anchor from the node's reference rides in the w components.
             layout::push_vec4s(
                 prec,
                 (0..npr).flat_map(|j| {
                     let d = x[j] - refs[j];
                     let i = x[j] - xp[j];
-                    [[d.x, d.y, d.z, 0.0], [i.x, i.y, i.z, 0.0]]
+                    let (ax, ay) = (an[j][0] - refs[j].x, an[j][1] - refs[j].y);
+                    [[d.x, d.y, d.z, ax], [i.x, i.y, i.z, ay]]
                 }),
                 &mut node_bytes,
             );

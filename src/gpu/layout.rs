@@ -114,10 +114,10 @@ macro_rules! real_layouts {
                 pub seabed_stiffness: $r,
                 pub seabed_damping: $r,
                 pub seabed_friction: $r,
-                pub seabed_friction_velocity: $r,
+                pub seabed_shear_stiffness: $r,
                 pub wave_dt: $r,
                 pub wave_t: $r,
-                pub _pad0: $r,
+                pub seabed_shear_damping: $r,
                 pub _pad1: $r,
             }
 
@@ -164,10 +164,10 @@ macro_rules! real_layouts {
                         seabed_stiffness: sb.stiffness as $r,
                         seabed_damping: sb.damping as $r,
                         seabed_friction: sb.friction as $r,
-                        seabed_friction_velocity: sb.friction_velocity as $r,
+                        seabed_shear_stiffness: sb.shear_stiffness as $r,
                         wave_dt: g.wave_dt as $r,
                         wave_t: g.wave_t as $r,
-                        _pad0: 0.0,
+                        seabed_shear_damping: sb.shear_damping as $r,
                         _pad1: 0.0,
                     }
                 }

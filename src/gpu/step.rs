@@ -204,14 +204,17 @@ impl GpuBackend {
                     u32::from_ne_bytes([view[at], view[at + 1], view[at + 2], view[at + 3]])
                 };
                 if word(0) != FLAGS_INIT[0] && failure.is_none() {
-                    let g = word(1) as usize;
+                    // One key per event: the earliest substep, its lowest node.
+                    let key = word(1) as usize;
+                    let total = ch.nodes_total as usize;
+                    let (m, g) = (key / total, key % total);
                     let (r, ln) = (g / npr, g % npr);
                     let line = self.sys.node_offset.partition_point(|&o| o <= ln) - 1;
                     failure = Some(Error::NonFinite {
                         realization: ch.first + r,
                         line: line + 1,
                         node: ln - self.sys.node_offset[line],
-                        time: t0 + (word(2) as f64 + 1.0) * self.config.h,
+                        time: t0 + (m as f64 + 1.0) * self.config.h,
                     });
                 }
             }

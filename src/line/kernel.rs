@@ -106,7 +106,7 @@ pub fn step_line<W: WaterKinematics>(
 ) -> Result<(), NonFinite> {
     let n = p.segments;
     let (mut x, mut xp) = (&mut *line.x, &mut *line.x_prev);
-    let (sigma, length) = (&mut *line.sigma, &mut *line.length);
+    let (sigma, length, anchor) = (&mut *line.sigma, &mut *line.length, &mut *line.anchor);
     assert!(x.len() == n + 1 && xp.len() == n + 1 && sigma.len() == n && length.len() == n);
     let h = span.h;
     let inv_h = 1.0 / h;
@@ -138,7 +138,9 @@ pub fn step_line<W: WaterKinematics>(
             let mut added = Sym3::default();
             hydro_weight_share::<W>(p, &lo, v_rel, a_w, &mut f, &mut added);
             hydro_weight_share::<W>(p, &hi, v_rel, a_w, &mut f, &mut added);
-            f += seabed_force(xj, v_j, area, seabed);
+            let (fs, a) = seabed_force(xj, v_j, anchor[j], area, seabed);
+            f += fs;
+            anchor[j] = a;
             let x_new = central_difference(xj, xp[j], f, mass, added, span.xi, h);
             check += x_new.x + x_new.y + x_new.z;
             xp[j] = x_new;
@@ -195,7 +197,8 @@ pub fn end_forces<W: WaterKinematics>(
     let mut f = -(top.e * top.s);
     let mut added = Sym3::default();
     hydro_weight_share::<W>(p, &top, u - v(n), a_w, &mut f, &mut added);
-    f += seabed_force(x[n], v(n), p.contact_area_share, seabed);
+    // The anchor of a copy: evaluating must not advance the friction state.
+    f += seabed_force(x[n], v(n), line.anchor[n], p.contact_area_share, seabed).0;
     let (mut s_bot, mut l_bot) = (line.sigma[0], line.length[0]);
     let bot = element(p, x[0], x[1], v(0), v(1), &mut s_bot, &mut l_bot);
     EndForces {

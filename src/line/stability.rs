@@ -2,8 +2,11 @@
 //!
 //! Undamped, the central difference is bounded by the highest axial mode, `h < 2 / w_max` with
 //! `w_max = 2 c / l0`, `c = sqrt(EA / m)`. A lagged-velocity damper of ratio z on a mode of
-//! frequency w lowers that to `h < 2 (sqrt(1 + z^2) - z) / w`. Two such modes matter: the highest
-//! axial mode under BA, and a node bouncing on the seabed spring kbot under cbot.
+//! frequency w lowers that to `h < 2 (sqrt(1 + z^2) - z) / w`. Three such modes matter: the highest
+//! axial mode under BA, a node bouncing on the seabed spring kbot under cbot, and, with friction, a
+//! node held horizontally by its friction anchor (the same spring and damper, with the node's
+//! smaller horizontal inertia). Drag, a damper with no spring, bounds the step at 2 m / c, with c
+//! the drag's slope at the relative speed [`DRAG_SPEED`].
 
 use super::LineParams;
 use crate::physics::seabed::SeabedParams;
@@ -18,6 +21,10 @@ pub enum StepLimit {
     AxialDamping,
     /// A node on the seabed: contact stiffness with the lagged contact damping.
     SeabedContact,
+    /// A node held by its friction anchor on the seabed.
+    SeabedFriction,
+    /// Drag at the relative speed [`DRAG_SPEED`].
+    Drag,
 }
 
 impl fmt::Display for StepLimit {
@@ -26,6 +33,8 @@ impl fmt::Display for StepLimit {
             StepLimit::AxialWave => "axial wave",
             StepLimit::AxialDamping => "axial wave with axial damping (BA)",
             StepLimit::SeabedContact => "seabed contact stiffness and damping (kbot, cbot)",
+            StepLimit::SeabedFriction => "seabed friction anchor (shear stiffness and damping)",
+            StepLimit::Drag => "drag at 5 m/s relative speed",
         })
     }
 }
@@ -36,6 +45,9 @@ pub struct StableStep {
     pub axial_wave: f64,
     pub axial_damping: f64,
     pub seabed_contact: f64,
+    /// Infinite without friction.
+    pub seabed_friction: f64,
+    pub drag: f64,
 }
 
 impl StableStep {
@@ -45,8 +57,14 @@ impl StableStep {
         if self.axial_damping < best.0 {
             best = (self.axial_damping, StepLimit::AxialDamping);
         }
-        if self.seabed_contact < best.0 {
-            best = (self.seabed_contact, StepLimit::SeabedContact);
+        for (v, t) in [
+            (self.seabed_contact, StepLimit::SeabedContact),
+            (self.seabed_friction, StepLimit::SeabedFriction),
+            (self.drag, StepLimit::Drag),
+        ] {
+            if v < best.0 {
+                best = (v, t);
+            }
         }
         best
     }
@@ -65,6 +83,13 @@ fn damped_bound(w: f64, z: f64) -> f64 {
 /// estimates: OC3 was measured stable at 6.0 ms and unstable at 6.2 ms against a 6.1 ms bound.
 pub const AUTO_FRACTION: f64 = 0.8;
 
+/// The relative speed of water and line at which drag enters the stable step [m/s]: above the
+/// orbital speeds of storm waves at the depths of mooring lines and the fairlead speeds of floating
+/// platforms. Drag is a damper, so faster flow lowers its bound (2 m / c, c proportional to the
+/// speed); a line driven much faster than this with large drag coefficients can still go unstable,
+/// and the run then stops naming the node.
+pub const DRAG_SPEED: f64 = 5.0;
+
 /// The bounds of one line.
 pub fn stable_step(p: &LineParams, seabed: &SeabedParams) -> StableStep {
     // Tangential (axial) inertia: the line mass plus its tangential added mass.
@@ -82,10 +107,38 @@ pub fn stable_step(p: &LineParams, seabed: &SeabedParams) -> StableStep {
     } else {
         0.0
     };
+    // Held by the friction anchor: the same contact area with the shear spring and damper, on
+    // the smaller of the normal and axial inertias (a laid line moves horizontally either way).
+    let seabed_friction = if seabed.friction > 0.0 {
+        let m_h = m_axial.min(m_normal);
+        let w = (seabed.shear_stiffness * area / m_h).sqrt();
+        let z = if w > 0.0 {
+            seabed.shear_damping * area / (2.0 * m_h * w)
+        } else {
+            0.0
+        };
+        damped_bound(w, z)
+    } else {
+        f64::INFINITY
+    };
+    // Drag: a node gets half of each of its two elements' 1/2 rho Cd d l0 |v| v (the share in
+    // `MorisonShare`), 2 share |v| v in all, whose slope is 4 share |v|; the bound is 2 m / c in
+    // each direction.
+    let drag_bound = |share: f64, m: f64| {
+        let c = 4.0 * share * DRAG_SPEED;
+        if c > 0.0 {
+            2.0 * m / c
+        } else {
+            f64::INFINITY
+        }
+    };
+    let drag = drag_bound(p.morison.drag_normal, m_normal).min(drag_bound(p.morison.drag_tangential, m_axial));
     StableStep {
         axial_wave: damped_bound(w_max, 0.0),
         axial_damping: damped_bound(w_max, z_ba),
         seabed_contact: damped_bound(w_sb, z_sb),
+        seabed_friction,
+        drag,
     }
 }
 
@@ -132,7 +185,8 @@ mod tests {
             stiffness: 3e6,
             damping: 3e5,
             friction: 0.0,
-            friction_velocity: 1e-3,
+            shear_stiffness: 3e6,
+            shear_damping: 3e5,
         };
         (LineParams::new(&t, &g, StrainMeasure::Engineering, &env), sb)
     }

@@ -18,6 +18,8 @@ pub struct BatchState {
     pub sigma: Vec<f64>,
     /// Element length [m] at the last path unit, same layout.
     pub length: Vec<f64>,
+    /// Friction anchor of every node on the seabed (x, y) [m], node layout (physics/seabed.rs).
+    pub anchor: Vec<[f64; 2]>,
 }
 
 /// Mutable view of one line's part of a [`BatchState`].
@@ -26,6 +28,7 @@ pub struct LineMut<'a> {
     pub x_prev: &'a mut [V3],
     pub sigma: &'a mut [f64],
     pub length: &'a mut [f64],
+    pub anchor: &'a mut [[f64; 2]],
 }
 
 /// Shared view of one line's part of a [`BatchState`].
@@ -35,12 +38,22 @@ pub struct LineRef<'a> {
     pub x_prev: &'a [V3],
     pub sigma: &'a [f64],
     pub length: &'a [f64],
+    pub anchor: &'a [[f64; 2]],
 }
 
 impl BatchState {
-    /// A batch at rest in the given node positions (one realization's worth, repeated).
+    /// A batch at rest in the given node positions (one realization's worth, repeated), every
+    /// friction anchor under its node.
     pub fn at_rest(sys: &MooringSystem, positions: &[V3], realizations: usize) -> BatchState {
+        let anchors: Vec<[f64; 2]> = positions.iter().map(|x| [x.x, x.y]).collect();
+        BatchState::resting(sys, positions, &anchors, realizations)
+    }
+
+    /// A batch at rest in the given node positions and friction anchors (one realization's
+    /// worth, repeated): the static state a run starts from.
+    pub fn resting(sys: &MooringSystem, positions: &[V3], anchors: &[[f64; 2]], realizations: usize) -> BatchState {
         assert_eq!(positions.len(), sys.nodes_per_realization());
+        assert_eq!(anchors.len(), positions.len());
         let x: Vec<V3> = (0..realizations).flat_map(|_| positions.iter().copied()).collect();
         let mut st = BatchState {
             realizations,
@@ -48,6 +61,7 @@ impl BatchState {
             x,
             sigma: vec![0.0; realizations * sys.elems_per_realization()],
             length: vec![0.0; realizations * sys.elems_per_realization()],
+            anchor: (0..realizations).flat_map(|_| anchors.iter().copied()).collect(),
         };
         st.rebuild_element_state(sys);
         st
@@ -80,9 +94,10 @@ impl BatchState {
         let (n, e) = Self::ranges(sys, r, line);
         LineRef {
             x: &self.x[n.clone()],
-            x_prev: &self.x_prev[n],
+            x_prev: &self.x_prev[n.clone()],
             sigma: &self.sigma[e.clone()],
             length: &self.length[e],
+            anchor: &self.anchor[n],
         }
     }
 
@@ -91,9 +106,10 @@ impl BatchState {
         let (n, e) = Self::ranges(sys, r, line);
         LineMut {
             x: &mut self.x[n.clone()],
-            x_prev: &mut self.x_prev[n],
+            x_prev: &mut self.x_prev[n.clone()],
             sigma: &mut self.sigma[e.clone()],
             length: &mut self.length[e],
+            anchor: &mut self.anchor[n],
         }
     }
 
@@ -102,6 +118,7 @@ impl BatchState {
         let mut out = Vec::with_capacity(self.realizations * sys.lines.len());
         let (mut x, mut xp) = (&mut self.x[..], &mut self.x_prev[..]);
         let (mut sg, mut ln) = (&mut self.sigma[..], &mut self.length[..]);
+        let mut an = &mut self.anchor[..];
         for _ in 0..self.realizations {
             for p in &sys.lines {
                 let (a, b) = std::mem::take(&mut x).split_at_mut(p.nodes());
@@ -112,11 +129,14 @@ impl BatchState {
                 sg = f;
                 let (g, h) = std::mem::take(&mut ln).split_at_mut(p.segments);
                 ln = h;
+                let (i, j) = std::mem::take(&mut an).split_at_mut(p.nodes());
+                an = j;
                 out.push(LineMut {
                     x: a,
                     x_prev: c,
                     sigma: e,
                     length: g,
+                    anchor: i,
                 });
             }
         }

@@ -1,9 +1,19 @@
-//! Seabed contact with smoothed Coulomb friction (method.md section 1, Eqs. 59-60). CPU twin of
+//! Seabed contact with stick-slip Coulomb friction (method.md section 1, Eqs. 59-60). CPU twin of
 //! `shaders/seabed.wgsl`.
 //!
-//! Stiffness and damping per unit contact area (MoorDyn's kbot [Pa/m] and cbot [Pa s/m]) on the node's
-//! contact area `d (l0_j + l0_{j+1}) / 2`, no suction; friction `-mu F_z tanh(|v_h| / v_c)` along the
-//! horizontal velocity so that explicit stepping does not chatter.
+//! Normal: stiffness and damping per unit contact area (MoorDyn's kbot [Pa/m] and cbot [Pa s/m])
+//! on the node's contact area `d (l0_j + l0_{j+1}) / 2`, no suction.
+//!
+//! Friction: each node in contact is tied to a friction anchor on the seabed by a horizontal
+//! spring and damper (per unit contact area, like the normal contact: kbot and cbot unless
+//! `[seabed] shear_stiffness` and `shear_damping` say otherwise). While their force stays within
+//! mu N the node sticks; beyond it the force is mu N and the anchor slides along with the node
+//! (the anchor moves so that the spring alone carries mu N). A node that leaves the seabed takes
+//! its anchor with it. This is a real stick: a pull below mu N moves a node by at most
+//! mu N / k_s (3 mm for the OC3 chain at mu = 1), where a viscous law of any slope lets it creep
+//! at F / c for ever. The spring and damper have the normal contact's stiffness and damping, so
+//! the stable step they need is the normal contact's, taken with the node's smallest horizontal
+//! inertia (`crate::line::stability`).
 
 use crate::vec3::V3;
 use serde::{Deserialize, Serialize};
@@ -19,35 +29,47 @@ pub struct SeabedParams {
     pub damping: f64,
     /// Coulomb friction coefficient mu [-]; 0 disables friction.
     pub friction: f64,
-    /// Speed scale v_c of the smoothed friction sign [m/s].
-    pub friction_velocity: f64,
+    /// Horizontal stiffness of the friction anchor per unit contact area [Pa/m].
+    pub shear_stiffness: f64,
+    /// Horizontal damping of the friction anchor per unit contact area [Pa s/m].
+    pub shear_damping: f64,
 }
 
-/// Seabed force on a node at `x` moving at `v` with contact area `area` [m^2]; zero above the seabed.
+/// Seabed force on a node at height `gap = z - z_bot` above the seabed [m] (the input the GPU
+/// twin gets: its positions are stored relative to the seabed), moving at `v` [m/s], with contact
+/// area `area` [m^2] and its horizontal offset from its friction anchor `ext` = x_h - a [m].
+/// Returns the force [N] and the offset after this step (the anchor moves when the node slides,
+/// and sits under the node out of contact).
 #[inline(always)]
-pub fn seabed_force(x: V3, v: V3, area: f64, sb: &SeabedParams) -> V3 {
-    seabed_force_gap(x.z - sb.z, v, area, sb)
-}
-
-/// As [`seabed_force`], from the node's height above the seabed `gap = z - z_bot` [m] (the input
-/// the GPU twin gets: its positions are stored relative to the seabed).
-#[inline(always)]
-pub fn seabed_force_gap(gap: f64, v: V3, area: f64, sb: &SeabedParams) -> V3 {
+pub fn seabed_force_gap(gap: f64, v: V3, ext: [f64; 2], area: f64, sb: &SeabedParams) -> (V3, [f64; 2]) {
     if gap >= 0.0 {
-        return V3::ZERO;
+        return (V3::ZERO, [0.0, 0.0]);
     }
     let normal = area * (-sb.stiffness * gap - sb.damping * v.z);
     let fz = normal.max(0.0);
-    let mut f = V3::new(0.0, 0.0, fz);
-    if sb.friction > 0.0 && fz > 0.0 {
-        let vh = (v.x * v.x + v.y * v.y).sqrt();
-        if vh > 0.0 {
-            let scale = -sb.friction * fz * (vh / sb.friction_velocity).tanh() / vh;
-            f.x = scale * v.x;
-            f.y = scale * v.y;
-        }
+    if fz <= 0.0 || sb.friction <= 0.0 {
+        return (V3::new(0.0, 0.0, fz), [0.0, 0.0]);
     }
-    f
+    let (ks, cs) = (area * sb.shear_stiffness, area * sb.shear_damping);
+    let (fx, fy) = (-ks * ext[0] - cs * v.x, -ks * ext[1] - cs * v.y);
+    let trial = (fx * fx + fy * fy).sqrt();
+    let limit = sb.friction * fz;
+    if trial <= limit {
+        return (V3::new(fx, fy, fz), ext);
+    }
+    // Sliding: mu N along the trial force; the anchor follows so that the spring carries it.
+    let s = limit / trial;
+    let (fx, fy) = (fx * s, fy * s);
+    (V3::new(fx, fy, fz), [-fx / ks, -fy / ks])
+}
+
+/// As [`seabed_force_gap`] for a node at `x` with its friction anchor at `anchor` (x, y) [m];
+/// returns the force and the anchor after this step.
+#[inline(always)]
+pub fn seabed_force(x: V3, v: V3, anchor: [f64; 2], area: f64, sb: &SeabedParams) -> (V3, [f64; 2]) {
+    let ext = [x.x - anchor[0], x.y - anchor[1]];
+    let (f, e) = seabed_force_gap(x.z - sb.z, v, ext, area, sb);
+    (f, [x.x - e[0], x.y - e[1]])
 }
 
 #[cfg(test)]
@@ -60,47 +82,69 @@ mod tests {
             stiffness: 3.0e6,
             damping: 3.0e5,
             friction: mu,
-            friction_velocity: 1e-3,
+            shear_stiffness: 3.0e6,
+            shear_damping: 3.0e5,
         }
     }
 
     #[test]
-    fn no_force_above_seabed() {
-        assert_eq!(
-            seabed_force(V3::new(0.0, 0.0, -319.999), V3::new(1.0, 0.0, -1.0), 2.7, &sb(0.5)),
-            V3::ZERO
-        );
+    fn no_force_above_seabed_and_the_anchor_follows() {
+        let x = V3::new(4.0, -2.0, -319.999);
+        let (f, a) = seabed_force(x, V3::new(1.0, 0.0, -1.0), [0.0, 0.0], 2.7, &sb(0.5));
+        assert_eq!(f, V3::ZERO);
+        assert_eq!(a, [4.0, -2.0]);
     }
 
     #[test]
     fn spring_and_damper_below_seabed() {
-        // 2.6 mm penetration, moving down at 1 cm/s, area d l0 = 0.09 * 30.
+        // 2.6 mm penetration, moving down at 1 cm/s, area d l0 = 0.09 * 30: the closed form
+        // a (kbot 2.6e-3 + cbot 0.01), exact to round-off.
         let a = 0.09 * 30.0;
-        let f = seabed_force(V3::new(0.0, 0.0, -320.0026), V3::new(0.0, 0.0, -0.01), a, &sb(0.0));
+        let (f, _) = seabed_force(
+            V3::new(0.0, 0.0, -320.0026),
+            V3::new(0.0, 0.0, -0.01),
+            [0.0, 0.0],
+            a,
+            &sb(0.0),
+        );
         let expected = a * (3.0e6 * 0.0026 + 3.0e5 * 0.01);
-        assert!((f.z - expected).abs() < 1e-6 * expected, "{f:?}");
+        assert!((f.z - expected).abs() < 1e-9 * expected, "{f:?}");
         assert_eq!((f.x, f.y), (0.0, 0.0));
     }
 
     #[test]
     fn no_suction_when_leaving_fast() {
         // Rising fast enough that the damper would pull the node down: clamped at zero.
-        let f = seabed_force(V3::new(0.0, 0.0, -320.001), V3::new(0.0, 0.0, 1.0), 2.7, &sb(0.3));
+        let (f, _) = seabed_force(
+            V3::new(0.0, 0.0, -320.001),
+            V3::new(0.0, 0.0, 1.0),
+            [0.0, 0.0],
+            2.7,
+            &sb(0.3),
+        );
         assert_eq!(f, V3::ZERO);
     }
 
     #[test]
-    fn friction_opposes_sliding_and_saturates_at_mu_n() {
+    fn friction_sticks_below_mu_n_and_slides_at_it() {
         let a = 2.7;
-        let x = V3::new(0.0, 0.0, -320.003);
-        let fast = seabed_force(x, V3::new(0.3, -0.4, 0.0), a, &sb(0.6));
-        let fh = V3::new(fast.x, fast.y, 0.0);
-        // tanh(0.5 / 1e-3) = 1: full Coulomb friction opposite the velocity.
-        assert!((fh.norm() - 0.6 * fast.z).abs() < 1e-9 * fast.z);
-        assert!(fh.dot(V3::new(0.3, -0.4, 0.0)) < 0.0);
-        // Slow sliding: smoothed, |F_h| = mu F_z tanh(v / v_c).
-        let slow = seabed_force(x, V3::new(5e-4, 0.0, 0.0), a, &sb(0.6));
-        let expected = 0.6 * slow.z * (0.5f64).tanh();
-        assert!((slow.x + expected).abs() < 1e-9 * expected);
+        let x = V3::new(1.0, 0.0, -320.003);
+        let fz = a * 3.0e6 * 0.003;
+        // 1 mm from its anchor at rest: the spring a k_s 1e-3 = 8.1 kN < 0.6 fz = 14.6 kN, held.
+        let (f, anchor) = seabed_force(x, V3::ZERO, [0.999, 0.0], a, &sb(0.6));
+        assert!((f.x + a * 3.0e6 * 1e-3).abs() < 1e-6, "{f:?}");
+        assert_eq!(anchor, [0.999, 0.0]);
+        // 1 cm away and moving: the trial force exceeds mu N, which it is cut to, opposite the
+        // offset; the anchor moves to mu N / k_s behind the node.
+        let v = V3::new(0.3, -0.4, 0.0);
+        let (f, anchor) = seabed_force(x, v, [0.99, 0.0], a, &sb(0.6));
+        let fh = (f.x * f.x + f.y * f.y).sqrt();
+        assert!((fh - 0.6 * fz).abs() < 1e-9 * fz);
+        assert!(f.x < 0.0);
+        let back = ((x.x - anchor[0]).powi(2) + (x.y - anchor[1]).powi(2)).sqrt();
+        assert!((back - 0.6 * fz / (a * 3.0e6)).abs() < 1e-12);
+        // Without friction the node slides freely.
+        let (f, _) = seabed_force(x, v, [0.0, 0.0], a, &sb(0.0));
+        assert_eq!((f.x, f.y), (0.0, 0.0));
     }
 }

@@ -5,8 +5,13 @@ use crate::backend::{BackendChoice, FairleadPath, KinematicsRefresh};
 use crate::gpu::Precision;
 pub use crate::line::LineType as LineTypeSpec;
 use crate::physics::internal_force::StrainMeasure;
-use crate::platform::model::WaveKinematics;
 use serde::{Deserialize, Deserializer, Serialize};
+
+mod ensemble;
+mod floating;
+
+pub use ensemble::{EnsembleSpec, FatigueSpec, VarySpec};
+pub use floating::{BodySpec, InitialSpec, MorisonSpec, PlatformSpec, RotorSpec, WavesSpec, WindSpec};
 
 /// A whole case file.
 #[derive(Clone, Debug, Deserialize, Serialize)]
@@ -46,220 +51,6 @@ pub struct CaseFile {
     pub fatigue: FatigueSpec,
 }
 
-/// `[ensemble]`: statistics windows and the per-realization variation of inputs.
-#[derive(Clone, Debug, Default, Deserialize, Serialize, PartialEq)]
-#[serde(deny_unknown_fields)]
-pub struct EnsembleSpec {
-    /// Statistics start here [s] (the ramp and start-up transient are left out). Default 0.
-    #[serde(default)]
-    pub stats_from: f64,
-    /// Length of the extreme-value window [s]: each whole window of each realization gives one
-    /// maximum per channel. Default: the whole record after `stats_from`.
-    #[serde(default)]
-    pub window: Option<f64>,
-    /// Realizations per GPU batch. Default: all of the run, at most 4096.
-    #[serde(default)]
-    pub batch: Option<usize>,
-    /// Inputs drawn per realization.
-    #[serde(default)]
-    pub vary: Vec<VarySpec>,
-}
-
-/// `[[ensemble.vary]]`: one input drawn per realization, from `uniform = [lo, hi]` or from the
-/// list `values` (each equally likely).
-#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
-#[serde(deny_unknown_fields)]
-pub struct VarySpec {
-    /// A case key, e.g. `waves.hs`.
-    pub key: String,
-    #[serde(default)]
-    pub uniform: Option<[f64; 2]>,
-    #[serde(default)]
-    pub values: Option<Vec<f64>>,
-}
-
-/// `[fatigue]`: T-N curve N = a_d s^-m, s the nominal stress range [MPa] over the two legs of a
-/// link of nominal diameter d. Defaults: DNV-OS-E301 (Ch. 2 Sec. 2) studless chain.
-#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
-#[serde(deny_unknown_fields)]
-pub struct FatigueSpec {
-    #[serde(default = "default_a_d")]
-    pub a_d: f64,
-    #[serde(default = "default_m")]
-    pub m: f64,
-    /// Nominal chain diameter [m]. Default: from the first line's mass per length by the
-    /// studless-chain relation m = 19.9e3 d^2 kg/m (77.7 kg/m: 62.5 mm).
-    #[serde(default)]
-    pub nominal_diameter: Option<f64>,
-    /// Bin width of the rainflow range histograms [N]. Default 10 kN.
-    #[serde(default = "default_range_bin")]
-    pub range_bin: f64,
-}
-
-impl Default for FatigueSpec {
-    fn default() -> Self {
-        FatigueSpec {
-            a_d: default_a_d(),
-            m: default_m(),
-            nominal_diameter: None,
-            range_bin: default_range_bin(),
-        }
-    }
-}
-
-fn default_a_d() -> f64 {
-    6.0e10
-}
-fn default_m() -> f64 {
-    3.0
-}
-fn default_range_bin() -> f64 {
-    1.0e4
-}
-
-/// `[[bodies]]`: a rigid component.
-#[derive(Clone, Debug, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
-pub struct BodySpec {
-    pub name: String,
-    /// Mass [kg].
-    pub mass: f64,
-    /// Centre of mass in the body frame about the reference point [m].
-    pub cm: [f64; 3],
-    /// Inertia about its own centre of mass, body axes: Ixx, Iyy, Izz [kg m^2].
-    pub inertia: [f64; 3],
-}
-
-/// `[platform]`.
-#[derive(Clone, Debug, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
-pub struct PlatformSpec {
-    /// Displaced volume at rest V0 [m^3].
-    pub displaced_volume: f64,
-    /// Diagonal of the linear hydrostatic restoring matrix C_hs (buoyancy only) [N/m, N m/rad].
-    pub hydrostatic_stiffness: [f64; 6],
-    /// Diagonal of the additional linear damping [N/(m/s), N m/(rad/s)]. Default 0.
-    #[serde(default)]
-    pub linear_damping: [f64; 6],
-    /// Diagonal of an additional linear stiffness (OC3: the yaw spring) [N/m, N m/rad]. Default 0.
-    #[serde(default)]
-    pub extra_stiffness: [f64; 6],
-    /// Morison sections along the body z axis.
-    #[serde(default)]
-    pub morison: Vec<MorisonSpec>,
-    /// Where the Morison strips see the waves. Default `"undisplaced"`.
-    #[serde(default)]
-    pub wave_kinematics: WaveKinematics,
-}
-
-/// `[[platform.morison]]`: a section of the spar, cut into strips.
-#[derive(Clone, Debug, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
-pub struct MorisonSpec {
-    /// Top and bottom of the section on the body z axis [m].
-    pub z_top: f64,
-    pub z_bottom: f64,
-    /// Diameter [m] (at the top, for a taper).
-    pub diameter: f64,
-    /// Diameter at the bottom [m] for a taper. Default: `diameter`.
-    #[serde(default)]
-    pub diameter_bottom: Option<f64>,
-    /// Strip length [m]: the section is cut into equal strips no longer than this.
-    pub strip_length: f64,
-    /// Normal drag and added-mass coefficients.
-    pub cd: f64,
-    pub ca: f64,
-}
-
-/// `[rotor]`.
-#[derive(Clone, Debug, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
-pub struct RotorSpec {
-    /// Hub position in the body frame [m].
-    pub hub: [f64; 3],
-    /// Rotor diameter [m].
-    pub diameter: f64,
-    /// Spin inertia about the shaft [kg m^2].
-    pub spin_inertia: f64,
-    /// Rotor speed [rpm]. Default 0 (parked).
-    #[serde(default)]
-    pub rpm: f64,
-    /// (relative wind speed [m/s], C_T) pairs. Default: the NREL 5 MW steady-state curve.
-    #[serde(default)]
-    pub ct_table: Option<Vec<[f64; 2]>>,
-    /// Air density [kg/m^3]. Default 1.225.
-    #[serde(default = "default_rho_air")]
-    pub rho_air: f64,
-}
-
-fn default_rho_air() -> f64 {
-    1.225
-}
-
-/// `[wind]`: steady uniform wind.
-#[derive(Clone, Debug, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
-pub struct WindSpec {
-    /// Speed [m/s].
-    pub speed: f64,
-    /// Direction it blows towards, from +x [deg]. Default 0.
-    #[serde(default)]
-    pub direction: f64,
-}
-
-/// `[waves]`.
-#[derive(Clone, Debug, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
-pub struct WavesSpec {
-    /// "still", "regular" or "jonswap".
-    pub kind: String,
-    /// Regular wave height [m] and period [s].
-    pub height: Option<f64>,
-    pub period: Option<f64>,
-    /// JONSWAP significant height [m], peak period [s], peak enhancement (default 3.3).
-    pub hs: Option<f64>,
-    pub tp: Option<f64>,
-    #[serde(default = "default_gamma")]
-    pub gamma: f64,
-    /// JONSWAP components. Default 200.
-    #[serde(default = "default_components")]
-    pub components: usize,
-    /// Random seed of the phases. Default 0.
-    #[serde(default)]
-    pub seed: u64,
-    /// Propagation direction from +x [deg]. Default 0.
-    #[serde(default)]
-    pub direction: f64,
-    /// Ramp time [s]. Default 0.
-    #[serde(default)]
-    pub ramp: f64,
-}
-
-fn default_gamma() -> f64 {
-    3.3
-}
-fn default_components() -> usize {
-    200
-}
-
-/// `[initial]`: offsets of the platform at t = 0 [m, deg].
-#[derive(Clone, Debug, Default, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
-pub struct InitialSpec {
-    #[serde(default)]
-    pub surge: f64,
-    #[serde(default)]
-    pub sway: f64,
-    #[serde(default)]
-    pub heave: f64,
-    #[serde(default)]
-    pub roll: f64,
-    #[serde(default)]
-    pub pitch: f64,
-    #[serde(default)]
-    pub yaw: f64,
-}
-
 /// `[simulation]`.
 #[derive(Clone, Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
@@ -297,6 +88,19 @@ pub struct SimulationSpec {
     /// t_n and t_{n+1}: its velocity does not jump at each coupling step).
     #[serde(default)]
     pub fairlead_path: FairleadPath,
+    /// What a `mooring_dt` above the stable limit does: "refuse" (default: an error naming the
+    /// limit and the term that sets it) or "warn" (a note, and the run goes ahead).
+    #[serde(default)]
+    pub stability_check: StabilityCheck,
+}
+
+/// See [`SimulationSpec::stability_check`].
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum StabilityCheck {
+    #[default]
+    Refuse,
+    Warn,
 }
 
 fn default_dt() -> f64 {
@@ -380,9 +184,18 @@ pub struct SeabedSpec {
     /// Coulomb friction coefficient [-]. Default 0 (off).
     #[serde(default)]
     pub friction: f64,
-    /// Speed scale of the smoothed friction sign tanh(v / v_c) [m/s]. Default 1e-3.
-    #[serde(default = "default_vc")]
-    pub friction_velocity: f64,
+    /// Horizontal stiffness of a node's friction anchor per unit contact area [Pa/m]: how far a
+    /// node moves before it slides (mu N / (k a)). Default: `stiffness`.
+    #[serde(default)]
+    pub shear_stiffness: Option<f64>,
+    /// Horizontal damping of a node's friction anchor per unit contact area [Pa s/m]. Default:
+    /// `damping`.
+    #[serde(default)]
+    pub shear_damping: Option<f64>,
+    /// No longer used (the speed scale of an earlier smoothed friction law, which did not stick);
+    /// accepted so that older cases still load, with a note.
+    #[serde(default)]
+    pub friction_velocity: Option<f64>,
 }
 
 impl Default for SeabedSpec {
@@ -391,7 +204,9 @@ impl Default for SeabedSpec {
             stiffness: default_kb(),
             damping: default_cb(),
             friction: 0.0,
-            friction_velocity: default_vc(),
+            shear_stiffness: None,
+            shear_damping: None,
+            friction_velocity: None,
         }
     }
 }
@@ -401,9 +216,6 @@ fn default_kb() -> f64 {
 }
 fn default_cb() -> f64 {
     3.0e5
-}
-fn default_vc() -> f64 {
-    1e-3
 }
 
 /// `[[lines]]`.

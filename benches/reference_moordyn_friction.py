@@ -1,0 +1,706 @@
+#!/usr/bin/env python3
+"""MoorDyn 2.7.2 peer reference for cases/friction_chain.toml (one chain, seabed friction 0.5).
+
+What it does
+------------
+1. Creates (if missing) the virtual environment ``target/moordyn-venv`` under the repository
+   root, installs ``moordyn==2.7.2`` and ``numpy`` into it with pip, and re-executes itself with
+   that environment's interpreter (the same bootstrap as ``benches/compare_moordyn.py``).
+2. Reads the case file ``cases/friction_chain.toml`` with ``tomllib`` (so the reference stays in
+   sync with it) and writes MoorDyn v2 input files for it into temporary folders: one chain,
+   850 m, 40 segments, anchor a Fixed point at (750, 0, -200), fairlead a Coupled point at
+   (0, 0, -20) in 200 m of water.
+3. Runs MoorDyn through its Python API from MoorDyn's own static equilibrium (``moordyn.Init``)
+   for 400 s: the fairlead point follows the case's prescribed surge x(t) = x0 + 8 sin(2 pi t /
+   100 s) (y, z fixed, no ramp), driven as compare_moordyn.py does: every coupling step
+   dtC = 0.01 s ``moordyn.Step`` gets the position at the step start and the secant velocity
+   (x(t + dtC) - x(t)) / dtC, so MoorDyn moves the point along the straight line between the
+   coupling-step positions. Every 0.1 s from t = 0 it records ``FairTen1`` = |force returned by
+   ``moordyn.Step`` for the coupled point| (MoorDyn's FairTen1 for a line ending at a coupled
+   point), its components ``FairFx1, FairFy1, FairFz1`` (pull of the line on the point, global
+   axes), ``AnchTen1`` = MoorDyn's AnchTen1 channel, which in 2.7.2 is |Fnet| of the anchor node
+   (line node 0: bottom segment tension + damping + the node's half-segment weight and seabed
+   force; checked against MoorDyn's .out file), and ``AnchSegTen1`` = |T + Td| of the bottom
+   segment (``moordyn.GetLineNodeTen(line, 0)``), the quantity vfmoor calls AnchTen (the bottom
+   element's axial force). The t = 0 row is the static state after ``moordyn.Init``.
+4. Writes to ``tests/data``:
+   * ``moordyn_friction_chain.csv``: friction 0.5 with FricDamp = 1e8 N s/m (run ``coulomb``),
+     the reference: MoorDyn's friction saturated to Coulomb (mu N) at small speeds;
+   * ``moordyn_friction_chain_fricdamp200.csv``: friction 0.5 with MoorDyn's default
+     FricDamp = 200 N s/m (run ``fricdamp200``);
+   * ``moordyn_friction_chain_nofriction.csv``: friction 0 (run ``nofriction``);
+   * ``moordyn_friction_chain.json``: version, every option and line-type value, time steps, the
+     input files, static tensions, the statistics (max/min/mean/std over t >= 100 s) of FairTen1,
+     AnchTen1 and AnchSegTen1 of every run, the friction diagnostics and the checks.
+
+MoorDyn's seabed friction (what FricDamp does)
+----------------------------------------------
+MoorDyn 2.7.2, Line::getStateDeriv (source/Line.cpp), for a node i below the seabed:
+    B_z   = ((-h - z_i) kBot - vz_i cBot) d l_i          (l_i: the node's share of length)
+    F_max = mu |B_z|
+    F     = FricDamp mu |v_h|;  if F > StatDynFricScale F_max: F = F_max
+    B_x,y = -F v_x,y / |v_h|   (0 when v_h = 0)
+with v_h the node's absolute horizontal velocity. So friction is a viscous force, saturated at
+Coulomb's mu N. It is per NODE (FricDamp in N s/m, not per metre), and it saturates only above
+the speed v_sat = |B_z| / FricDamp. Here a laid node carries B_z = w l = 698.1 N/m x 21.25 m =
+14.8 kN (mu N = 7.4 kN), so with the default FricDamp = 200, v_sat = 74 m/s: the laid chain,
+which moves at mm/s, feels 100 N s/m x mm/s ~ 0.1-1 N per node instead of up to 7.4 kN, i.e.
+practically no friction (the ``fricdamp200`` run is within 0.1 % of ``nofriction``). The law is
+confirmed on the binary (``checks.friction_law``): after the run, every contact node's
+seabed force from ``moordyn.GetLineNodeSeabedForce`` is compared with the formula.
+
+To get Coulomb friction out of it FricDamp must make v_sat small against the creep of the
+nodes that should stick: a "stuck" node creeps at v = F_t / (mu FricDamp) under a net
+tangential force F_t < mu N, so the regularised law approaches stick-slip only as FricDamp grows
+(the FricDamp sweep in ``checks.fricdamp_sweep``: the anchor-tension std falls from 9.9 kN at
+FricDamp <= 1e5 to 8.5 kN at 1e6, 1.3 kN at 1e7 and ~0.6 kN at 1e8 -- see the JSON). 1e8 N s/m
+is the largest value whose explicit-RK2 stability limit (below) still allows a 400 s run in
+minutes: v_sat = 0.15 mm/s. The reference uses FricDamp = 1e8 and reports in the sweep how far
+it is from converged in FricDamp.
+
+Time step with friction: below saturation the friction is a linear damper c = mu FricDamp on a
+node of mass m = 77.7066 kg/m x 21.25 m = 1651 kg (tangential: Cat = 0, no added mass). RK2 is
+stable for c dtM / m <= 2, i.e. dtM <= 2 m / (mu FricDamp) = 6.6e-5 s at FricDamp = 1e8 (6.6e-4
+at 1e7, 6.6e-3 at 1e6). The reference uses dtM = 2e-5 s (0.3 of the limit); the runs without a
+stiff friction use dtM = 5e-4 s (as the waves reference; the axial wave needs < ~1e-2 s with
+21.25 m segments). ``checks.dtM`` repeats each of the three main runs with dtM halved: every
+FairTen1 statistic must move by < 0.1 %.
+
+Other MoorDyn settings (all in the generated input file; every value is also in the JSON)
+----------------------------------------------------------------------------------------
+Line type: d = 0.09 m, 77.7066 kg/m, EA = 3.84243e8 N, BA/-zeta = -0.8 (MoorDyn: BA = 0.8 l
+sqrt(EA m) per segment, damping ratio 0.8 of the segment's axial mode, the rule of vfmoor's
+axial_damping = -0.8), EI = 0, Cdn = 1.6, Can = 1.0, Cdt = 0.1, Cat = 0.0. Options: tScheme RK2
+(MoorDyn's default, as compare_moordyn.py), kBot 3e6 Pa/m, cBot 3e5 Pa s/m (the case's),
+WtrDpth 200, rho 1025, g 9.80665, FrictionCoefficient 0.5 (0 in ``nofriction``), FricDamp as
+above, StatDynFricScale 1 (default: static = dynamic friction, as the case's single mu), no
+waves or current, dtIC 1, TmaxIC 1000, threshIC 1e-5 (tight static solve), writeLog 1,
+disableOutTime 1. MoorDyn's static initialisation is the same in all runs (friction vanishes at
+rest in its law), so all runs start from the same state (FairTen1 = 180.84 kN, Fx = 55.07 kN).
+
+How to run
+----------
+    python3 benches/reference_moordyn_friction.py            # needs PyPI the first time (venv)
+    python3 benches/reference_moordyn_friction.py --jobs 2   # runs in parallel processes
+    python3 benches/reference_moordyn_friction.py --no-checks
+
+The FricDamp = 1e8 runs dominate: 2e7 (dtM = 2e-5) and 4e7 (halved) RK2 steps of a 41-node line,
+about 10 and 20 minutes on one free core; everything else takes a few minutes. ``--no-sweep``
+leaves the FricDamp sweep out, ``--no-checks`` all checks. ``--out-dir`` (default tests/data),
+``--keep-tmp`` (keep the MoorDyn work folders), ``--verbose`` (MoorDyn console output).
+
+MoorDyn is only a comparison peer; nothing in the vfmoor crate depends on it.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import hashlib
+import json
+import math
+import os
+import platform
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+SCRIPT = Path(__file__).resolve()
+REPO = SCRIPT.parent.parent
+VENV = REPO / "target" / "moordyn-venv"
+MOORDYN_VERSION = "2.7.2"
+CASE_FILE = REPO / "cases" / "friction_chain.toml"
+OUT_STEM = "moordyn_friction_chain"
+
+# MoorDyn-only settings (the case file does not have them).
+TSCHEME = "RK2"
+STATS_FROM_S = 100.0          # statistics window t >= 100 s
+DTM_SOFT_S = 5e-4             # dtM without a stiff friction damper
+FRICDAMP_DEFAULT = 200.0      # MoorDyn's default FricDamp [N s/m]
+FRICDAMP_COULOMB = 1e8        # the reference's FricDamp [N s/m]
+DTM_STABILITY_FRACTION = 0.3  # dtM = this x the RK2 limit 2 m / (mu FricDamp)
+DTM_TOL_PCT = 0.1             # dtM halving must change FairTen1 statistics by less than this
+SWEEP = (1e5, 1e6, 1e7, 3e7)  # extra FricDamp values (stats only); 1e8 is the reference
+
+
+# --------------------------------------------------------------------------------------------
+# Arguments and virtual environment bootstrap (stdlib only)
+# --------------------------------------------------------------------------------------------
+
+def parse_args(argv):
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("--out-dir", type=Path, default=REPO / "tests" / "data",
+                   help="where the CSV and JSON files go (default: tests/data)")
+    p.add_argument("--case", type=Path, default=CASE_FILE, help="vfmoor case file")
+    p.add_argument("--jobs", type=int, default=1, help="MoorDyn runs in parallel (processes)")
+    p.add_argument("--no-checks", action="store_true", help="main runs only")
+    p.add_argument("--no-sweep", action="store_true", help="leave the FricDamp sweep out")
+    p.add_argument("--verbose", action="store_true", help="show MoorDyn's console output")
+    p.add_argument("--keep-tmp", action="store_true", help="keep the MoorDyn work folders")
+    p.add_argument("--duration", type=float, default=None,
+                   help="smoke test only: shorter runs [s] (> 100), written to "
+                        "target/moordyn-smoke unless --out-dir is given")
+    args = p.parse_args(argv)
+    if args.duration is not None and "--out-dir" not in " ".join(argv):
+        args.out_dir = REPO / "target" / "moordyn-smoke"
+    return args
+
+
+def venv_python() -> Path:
+    return VENV / ("Scripts/python.exe" if os.name == "nt" else "bin/python")
+
+
+def in_venv() -> bool:
+    try:
+        return Path(sys.prefix).resolve() == VENV.resolve()
+    except OSError:
+        return False
+
+
+def ensure_venv_and_reexec(argv):
+    """Create target/moordyn-venv with moordyn==2.7.2 + numpy and re-exec inside it."""
+    if in_venv():
+        return
+    if os.environ.get("VFMOOR_MOORDYN_REEXEC") == "1":
+        sys.exit(f"error: re-executed but sys.prefix={sys.prefix!r} is not {VENV}")
+    py = venv_python()
+    if not py.exists():
+        print(f"[setup] creating virtual environment {VENV}", file=sys.stderr)
+        VENV.parent.mkdir(parents=True, exist_ok=True)
+        subprocess.run([sys.executable, "-m", "venv", str(VENV)], check=True)
+    probe = ("import importlib.metadata as m, numpy, moordyn; "
+             f"raise SystemExit(0 if m.version('moordyn') == '{MOORDYN_VERSION}' else 1)")
+    ok = subprocess.run([str(py), "-c", probe], stdout=subprocess.DEVNULL,
+                        stderr=subprocess.DEVNULL).returncode == 0
+    if not ok:
+        print(f"[setup] pip install moordyn=={MOORDYN_VERSION} numpy into {VENV}", file=sys.stderr)
+        subprocess.run([str(py), "-m", "pip", "install", "--quiet", "--disable-pip-version-check",
+                        f"moordyn=={MOORDYN_VERSION}", "numpy"], check=True)
+    env = dict(os.environ, VFMOOR_MOORDYN_REEXEC="1")
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os.execve(str(py), [str(py), str(SCRIPT), *argv], env)
+
+
+# --------------------------------------------------------------------------------------------
+# The case
+# --------------------------------------------------------------------------------------------
+
+def load_case(path: Path) -> dict:
+    """The case file's values this reference needs, with checks that it is the expected setup."""
+    import tomllib
+    raw = path.read_bytes()
+    spec = tomllib.loads(raw.decode())
+    sim, env, seabed, motion = spec["simulation"], spec["environment"], spec["seabed"], spec["motion"]
+    (lt,) = spec["line_types"]
+    (line,) = spec["lines"]
+    if motion.get("kind") != "sinusoid" or set(motion) - {"kind", "surge"}:
+        raise SystemExit(f"{path}: expected a sinusoidal surge only")
+    if "waves" in spec or "platform" in spec:
+        raise SystemExit(f"{path}: this reference has no waves and no platform")
+    return {
+        "file": str(path.relative_to(REPO)) if path.is_relative_to(REPO) else str(path),
+        "sha256": hashlib.sha256(raw).hexdigest(),
+        "duration": float(sim["duration"]),
+        "dt_coupling": float(sim["dt"]),
+        "dt_output": float(sim["output_dt"]),
+        "depth": float(env["depth"]),
+        "rho": float(env["rho_water"]),
+        "g": float(env["gravity"]),
+        "kbot": float(seabed["stiffness"]),
+        "cbot": float(seabed["damping"]),
+        "mu": float(seabed["friction"]),
+        "line_type": {
+            "name": lt["name"], "d": float(lt["diameter"]), "m": float(lt["mass_per_length"]),
+            "EA": float(lt["ea"]), "BA": float(lt["axial_damping"]),
+            "Cdn": float(lt["cd_normal"]), "Cdt": float(lt["cd_tangential"]),
+            "Can": float(lt["ca_normal"]), "Cat": float(lt["ca_tangential"]), "EI": 0.0,
+        },
+        "anchor": [float(v) for v in line["anchor"]],
+        "fairlead": [float(v) for v in line["fairlead"]],
+        "length": float(line["length"]),
+        "segments": int(line["segments"]),
+        "surge_amplitude": float(motion["surge"]["amplitude"]),
+        "surge_period": float(motion["surge"]["period"]),
+    }
+
+
+def node_mass(case):
+    return case["line_type"]["m"] * case["length"] / case["segments"]
+
+
+def laid_node_bz(case):
+    """Seabed contact force of a laid node [N]: its wet weight, w l."""
+    lt = case["line_type"]
+    w = (lt["m"] - case["rho"] * math.pi / 4.0 * lt["d"] ** 2) * case["g"]
+    return w * case["length"] / case["segments"]
+
+
+def dtm_for(case, mu, fricdamp):
+    """dtM: DTM_SOFT_S, or DTM_STABILITY_FRACTION of RK2's limit 2 m / (mu FricDamp)."""
+    c = mu * fricdamp
+    if c <= 0.0:
+        return DTM_SOFT_S
+    limit = 2.0 * node_mass(case) / c
+    return min(DTM_SOFT_S, float(f"{DTM_STABILITY_FRACTION * limit:.1g}"))
+
+
+# --------------------------------------------------------------------------------------------
+# MoorDyn input
+# --------------------------------------------------------------------------------------------
+
+def moordyn_options(case, mu, fricdamp, dtm):
+    """The OPTIONS section, in file order: (value, name, why)."""
+    return [
+        (1, "writeLog", "MoorDyn log file in the work folder"),
+        (dtm, "dtM", "mooring time step [s] (see the docstring: RK2 stability with FricDamp)"),
+        (TSCHEME, "tScheme", "MoorDyn's default explicit scheme (as compare_moordyn.py)"),
+        (case["kbot"], "kBot", "seabed stiffness [Pa/m] (the case's)"),
+        (case["cbot"], "cBot", "seabed damping [Pa s/m] (the case's)"),
+        (case["depth"], "WtrDpth", "water depth [m]"),
+        (case["rho"], "rho", "water density [kg/m^3]"),
+        (case["g"], "g", "gravity [m/s^2]"),
+        (mu, "FrictionCoefficient", "seabed friction coefficient mu"),
+        (fricdamp, "FricDamp", "viscous friction coefficient [N s/m per node], saturated at mu N"),
+        (1.0, "StatDynFricScale", "static/dynamic friction ratio (default 1)"),
+        (0, "WaveKin", "no waves"),
+        (1.0, "dtIC", "IC convergence check interval [s]"),
+        (1000.0, "TmaxIC", "max IC time [s] (generous: converge, do not time out)"),
+        (1e-5, "threshIC", "IC convergence threshold (tight)"),
+        (1, "disableOutTime", "no console time stamps"),
+    ]
+
+
+def fmt_num(v):
+    return v if isinstance(v, str) else (str(v) if isinstance(v, int) else repr(float(v)))
+
+
+def moordyn_input(case, options, title):
+    lt = case["line_type"]
+    ax, ay, az = case["anchor"]
+    fx, fy, fz = case["fairlead"]
+    opt_lines = "\n".join(f"{fmt_num(v)}  {name}" for v, name, _ in options)
+    return f"""\
+--------------------- MoorDyn v2 Input File ------------------------------------
+{title}
+! written by benches/{SCRIPT.name} from {case['file']} (sha256 {case['sha256'][:12]})
+----------------------- LINE TYPES ------------------------------------------
+TypeName   Diam    Mass/m     EA         BA/-zeta    EI         Cd     Ca     CdAx    CaAx
+(name)     (m)     (kg/m)     (N)        (N-s/-)     (N-m^2)    (-)    (-)    (-)     (-)
+{lt['name']}  {lt['d']!r}  {lt['m']!r}  {lt['EA']!r}  {lt['BA']!r}  {lt['EI']!r}  {lt['Cdn']!r}  {lt['Can']!r}  {lt['Cdt']!r}  {lt['Cat']!r}
+---------------------- POINTS --------------------------------
+ID    Attachment  X        Y        Z      Mass   Volume  CdA    Ca
+(#)   (-)         (m)      (m)      (m)    (kg)   (m^3)   (m^2)  (-)
+1  Fixed  {ax!r}  {ay!r}  {az!r}  0  0  0  0
+2  Coupled  {fx!r}  {fy!r}  {fz!r}  0  0  0  0
+---------------------- LINES --------------------------------------
+ID    LineType  AttachA  AttachB  UnstrLen  NumSegs  Outputs
+(#)   (name)    (#)      (#)      (m)       (-)      (-)
+1  {lt['name']}  1  2  {case['length']!r}  {case['segments']}  -
+---------------------- OPTIONS -----------------------------------------
+{opt_lines}
+---------------------- OUTPUTS -----------------------------------------
+FairTen1
+AnchTen1
+------------------------- need this line --------------------------------------
+"""
+
+
+# --------------------------------------------------------------------------------------------
+# One MoorDyn run
+# --------------------------------------------------------------------------------------------
+
+class _Quiet:
+    """Send C/C++ stdout (fd 1) to a file while MoorDyn is chatty."""
+
+    def __init__(self, path, enabled):
+        self.path, self.enabled = path, enabled
+
+    def __enter__(self):
+        if not self.enabled:
+            return self
+        sys.stdout.flush()
+        self._fh = open(self.path, "ab")
+        self._saved = os.dup(1)
+        os.dup2(self._fh.fileno(), 1)
+        return self
+
+    def __exit__(self, *exc):
+        if not self.enabled:
+            return False
+        try:
+            import ctypes
+            ctypes.CDLL(None).fflush(None)
+        except Exception:
+            pass
+        os.dup2(self._saved, 1)
+        os.close(self._saved)
+        self._fh.close()
+        return False
+
+
+def norm3(v):
+    return math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
+
+
+def run_moordyn(case, name, mu, fricdamp, dtm, verbose=False, keep_tmp=False):
+    """One run; returns a dict with the sampled rows and the friction diagnostics."""
+    import numpy as np
+    import moordyn
+
+    workdir = Path(tempfile.mkdtemp(prefix=f"vfmoor-md-fric-{name}-"))
+    options = moordyn_options(case, mu, fricdamp, dtm)
+    dat_text = moordyn_input(case, options, f"vfmoor friction_chain reference, run '{name}'")
+    dat = workdir / "friction_chain.dat"
+    dat.write_text(dat_text)
+
+    x0 = list(case["fairlead"])
+    amp, omega = case["surge_amplitude"], 2.0 * math.pi / case["surge_period"]
+    dtc, dto, tend = case["dt_coupling"], case["dt_output"], case["duration"]
+    n_steps = int(round(tend / dtc))
+    every = int(round(dto / dtc))
+    n_nodes = case["segments"] + 1
+    console = workdir / "moordyn_console.log"
+    old = os.getcwd()
+    os.chdir(workdir)
+    try:
+        with _Quiet(console, not verbose):
+            system = moordyn.Create(str(dat))
+            if system is None:
+                raise RuntimeError("moordyn.Create failed")
+            if moordyn.NCoupledDOF(system) != 3:
+                raise RuntimeError("expected 3 coupled DOFs")
+            t0 = time.perf_counter()
+            err = moordyn.Init(system, x0, [0.0, 0.0, 0.0])
+            t_init = time.perf_counter() - t0
+        if err != moordyn.ERRCODE_SUCCESS:
+            raise RuntimeError(f"moordyn.Init returned {err}")
+        if not verbose:
+            moordyn.SetVerbosity(system, moordyn.LEVEL_ERR)
+        line = moordyn.GetLine(system, 1)
+        point = moordyn.GetPoint(system, 2)
+
+        def sample(t, f):
+            fa = moordyn.GetLineNodeForce(line, 0)
+            ta = moordyn.GetLineNodeTen(line, 0)
+            return [t, norm3(f), norm3(fa), f[0], f[1], f[2], norm3(ta)]
+
+        def friction_snapshot():
+            """Per internal node in contact: v_x, B_x, B_z (B from the last derivative call)."""
+            out = []
+            for i in range(1, n_nodes - 1):
+                b = moordyn.GetLineNodeSeabedForce(line, i)
+                if b[2] > 0.0:
+                    v = moordyn.GetLineNodeVel(line, i)
+                    out.append((i, v[0], v[1], b[0], b[1], b[2]))
+            return out
+
+        rows = [sample(0.0, moordyn.GetPointForce(point))]
+        snaps = []
+
+        def pos(t):
+            return [x0[0] + amp * math.sin(omega * t), x0[1], x0[2]]
+
+        t0 = time.perf_counter()
+        for k in range(n_steps):
+            t = k * dtc
+            x = pos(t)
+            u = amp * (math.sin(omega * (t + dtc)) - math.sin(omega * t)) / dtc
+            f = moordyn.Step(system, x, [u, 0.0, 0.0], t, dtc)
+            if (k + 1) % every == 0:
+                rows.append(sample((k + 1) * dtc, f))
+                if (k + 1) * dtc >= STATS_FROM_S - 1e-9 and (k + 1) % (20 * every) == 0:
+                    snaps.append(((k + 1) * dtc, friction_snapshot()))
+        t_loop = time.perf_counter() - t0
+        moordyn.Close(system)
+    finally:
+        os.chdir(old)
+    log_text = ""
+    for p in sorted(workdir.glob("*.log")):
+        if p.name != console.name:
+            log_text += p.read_text(errors="replace")
+    if keep_tmp:
+        print(f"[{name}] work folder kept: {workdir}", file=sys.stderr)
+    else:
+        shutil.rmtree(workdir, ignore_errors=True)
+    print(f"[{name}] mu {mu:g}, FricDamp {fricdamp:g}, dtM {dtm:g} s: init {t_init:.1f} s, "
+          f"stepping {t_loop:.1f} s", file=sys.stderr)
+    return {
+        "name": name, "mu": mu, "fricdamp": fricdamp, "dtM": dtm, "options": options,
+        "input_file": dat_text, "data": np.array(rows, dtype=float), "snaps": snaps,
+        "init_wall_s": t_init, "loop_wall_s": t_loop,
+        "log_warnings": [l for l in log_text.splitlines() if "warn" in l.lower()][:20],
+    }
+
+
+def _run_job(job):
+    case, name, mu, fricdamp, dtm, verbose, keep_tmp = job
+    return run_moordyn(case, name, mu, fricdamp, dtm, verbose, keep_tmp)
+
+
+# --------------------------------------------------------------------------------------------
+# Output
+# --------------------------------------------------------------------------------------------
+
+COLUMNS = ["time", "FairTen1", "AnchTen1", "FairFx1", "FairFy1", "FairFz1", "AnchSegTen1"]
+
+
+def stats(a):
+    import numpy as np
+    a = np.asarray(a, dtype=float)
+    return {"max": float(a.max()), "min": float(a.min()), "mean": float(a.mean()),
+            "std": float(a.std())}
+
+
+def window_stats(run, t_from=STATS_FROM_S):
+    d = run["data"]
+    m = d[:, 0] >= t_from - 1e-9
+    return {c: stats(d[m, i]) for i, c in enumerate(COLUMNS)
+            if c in ("FairTen1", "AnchTen1", "AnchSegTen1")}
+
+
+def rel_changes(a, b):
+    out = {}
+    for ch in ("FairTen1", "AnchTen1"):
+        out[ch] = {s: 100.0 * (b[ch][s] - a[ch][s]) / abs(a[ch][s]) for s in a[ch]}
+    out["max_abs_FairTen1_pct"] = max(abs(v) for v in out["FairTen1"].values())
+    out["max_abs_AnchTen1_pct"] = max(abs(v) for v in out["AnchTen1"].values())
+    return out
+
+
+def friction_law_check(run):
+    """Compare MoorDyn's seabed forces with the documented law, and count saturated nodes.
+
+    B is from the last derivative evaluation of the step (RK2's second stage) and v is the end
+    of step state, so a node close to the saturation kink can disagree; the mismatch is reported
+    as the fraction of samples within 1 % (or 1 N) of the law."""
+    mu, fd = run["mu"], run["fricdamp"]
+    n = ok = sat = 0
+    max_ratio = 0.0
+    speeds, forces = [], []
+    for _t, snap in run["snaps"]:
+        for _i, vx, vy, bx, by, bz in snap:
+            vh = math.hypot(vx, vy)
+            fh = math.hypot(bx, by)
+            fmax = mu * abs(bz)
+            expect = min(fd * mu * vh, fmax) if mu > 0 else 0.0
+            n += 1
+            ok += abs(fh - expect) <= max(0.01 * expect, 1.0)
+            if mu > 0:
+                sat += fh >= 0.999 * fmax
+                max_ratio = max(max_ratio, fh / fmax)
+            speeds.append(vh)
+            forces.append(fh)
+    import numpy as np
+    return {
+        "samples": n,
+        "fraction_matching_law": ok / n if n else None,
+        "fraction_saturated_mu_N": sat / n if n else None,
+        "max_friction_over_mu_N": max_ratio,
+        "contact_node_speed_m_s": {"median": float(np.median(speeds)), "max": float(np.max(speeds))}
+        if speeds else None,
+        "friction_force_N": {"median": float(np.median(forces)), "max": float(np.max(forces))}
+        if forces else None,
+    }
+
+
+def write_csv(path, run):
+    with open(path, "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(COLUMNS)
+        for r in run["data"]:
+            w.writerow([repr(round(float(r[0]), 10))] + [repr(float(v)) for v in r[1:]])
+
+
+def run_summary(run, case):
+    d = run["data"]
+    return {
+        "FrictionCoefficient": run["mu"],
+        "FricDamp_N_s_m": run["fricdamp"],
+        "dtM_s": run["dtM"],
+        "dtM_over_RK2_friction_limit": run["dtM"] * run["mu"] * run["fricdamp"]
+                                       / (2.0 * node_mass(case)),
+        "options": {name: v for v, name, _ in run["options"]},
+        "static_t0": {c: float(d[0, i]) for i, c in enumerate(COLUMNS) if i > 0},
+        "stats_t_ge_100s": window_stats(run),
+        "stats_all": {c: stats(d[:, i]) for i, c in enumerate(COLUMNS)
+                      if c in ("FairTen1", "AnchTen1")},
+        "friction_law": friction_law_check(run),
+        "wall_s": {"init": run["init_wall_s"], "stepping": run["loop_wall_s"]},
+        "log_warnings": run["log_warnings"],
+    }
+
+
+def main(argv):
+    args = parse_args(argv)
+    ensure_venv_and_reexec(argv)
+    import numpy as np
+    import moordyn  # noqa: F401  (fail early)
+
+    case = load_case(args.case.resolve())
+    if args.duration is not None:
+        case["duration"] = args.duration
+    args.out_dir.mkdir(parents=True, exist_ok=True)
+    mu = case["mu"]
+    jobs = [
+        ("coulomb", mu, FRICDAMP_COULOMB, dtm_for(case, mu, FRICDAMP_COULOMB)),
+        ("fricdamp200", mu, FRICDAMP_DEFAULT, dtm_for(case, mu, FRICDAMP_DEFAULT)),
+        ("nofriction", 0.0, FRICDAMP_DEFAULT, DTM_SOFT_S),
+    ]
+    if not args.no_checks:
+        jobs += [(n + "_dtM_half", m, fd, dt / 2) for n, m, fd, dt in list(jobs)]
+        if not args.no_sweep:
+            jobs += [(f"fricdamp{fd:.0e}", mu, fd, dtm_for(case, mu, fd)) for fd in SWEEP]
+    # Longest first, so that parallel jobs finish together.
+    jobs.sort(key=lambda j: -1.0 / j[3])
+    payload = [(case, n, m, fd, dt, args.verbose, args.keep_tmp) for n, m, fd, dt in jobs]
+    if args.jobs > 1:
+        from concurrent.futures import ProcessPoolExecutor
+        with ProcessPoolExecutor(max_workers=args.jobs) as ex:
+            results = list(ex.map(_run_job, payload))
+    else:
+        results = [_run_job(p) for p in payload]
+    runs = {r["name"]: r for r in results}
+
+    checks = {}
+    ws = {k: window_stats(r) for k, r in runs.items()}
+    if not args.no_checks:
+        checks["dtM"] = {
+            "description": "each main run repeated with dtM halved; % change of the t >= 100 s "
+                           f"statistics; pass = every FairTen1 change < {DTM_TOL_PCT} %",
+        }
+        for n in ("coulomb", "fricdamp200", "nofriction"):
+            checks["dtM"][n] = {"dtM_s": [runs[n]["dtM"], runs[n + "_dtM_half"]["dtM"]],
+                                **rel_changes(ws[n], ws[n + "_dtM_half"])}
+        checks["dtM"]["pass"] = all(checks["dtM"][n]["max_abs_FairTen1_pct"] < DTM_TOL_PCT
+                                    for n in ("coulomb", "fricdamp200", "nofriction"))
+        if not args.no_sweep:
+            names = ["nofriction", "fricdamp200"] + [f"fricdamp{fd:.0e}" for fd in SWEEP] + ["coulomb"]
+            checks["fricdamp_sweep"] = {
+                "description": "friction 0.5 with growing FricDamp (dtM from the RK2 limit): "
+                               "t >= 100 s statistics; the regularised law approaches "
+                               "Coulomb stick-slip as FricDamp grows",
+                "runs": [{"name": n, "FricDamp": runs[n]["fricdamp"], "mu": runs[n]["mu"],
+                          "dtM": runs[n]["dtM"], "stats_t_ge_100s": ws[n],
+                          "fraction_saturated_mu_N":
+                              friction_law_check(runs[n])["fraction_saturated_mu_N"]}
+                         for n in names],
+            }
+    checks["friction_law"] = {
+        "description": "contact-node seabed force from GetLineNodeSeabedForce vs min(FricDamp mu "
+                       "|v_h|, mu B_z) at every 2 s of t >= 100 s (B from the step's last "
+                       "derivative call, v from the end of the step)",
+        **{n: friction_law_check(runs[n]) for n in ("coulomb", "fricdamp200", "nofriction")},
+    }
+    checks["friction_effect"] = {
+        "description": "% change of the t >= 100 s statistics against the nofriction run",
+        "coulomb": rel_changes(ws["nofriction"], ws["coulomb"]),
+        "fricdamp200": rel_changes(ws["nofriction"], ws["fricdamp200"]),
+    }
+
+    write_csv(args.out_dir / f"{OUT_STEM}.csv", runs["coulomb"])
+    write_csv(args.out_dir / f"{OUT_STEM}_fricdamp200.csv", runs["fricdamp200"])
+    write_csv(args.out_dir / f"{OUT_STEM}_nofriction.csv", runs["nofriction"])
+
+    doc = {
+        "what": "MoorDyn peer reference for cases/friction_chain.toml, written by "
+                f"benches/{SCRIPT.name}",
+        "moordyn_version": MOORDYN_VERSION,
+        "moordyn_api": "Python wrapper (pip wheel moordyn==2.7.2): Create, Init (static IC), "
+                       "Step per coupling step with the coupled fairlead's prescribed position "
+                       "and secant velocity",
+        "python": platform.python_version(), "numpy": np.__version__,
+        "host": f"{platform.node()} {platform.machine()}",
+        "case": case,
+        "line_type_moordyn": {
+            "TypeName": case["line_type"]["name"], "Diam_m": case["line_type"]["d"],
+            "MassPerLength_kg_m": case["line_type"]["m"], "EA_N": case["line_type"]["EA"],
+            "BA_or_minus_zeta": case["line_type"]["BA"], "EI_Nm2": 0.0,
+            "Cd": case["line_type"]["Cdn"], "Ca": case["line_type"]["Can"],
+            "CdAx": case["line_type"]["Cdt"], "CaAx": case["line_type"]["Cat"],
+            "note": "BA/-zeta = -0.8: MoorDyn uses BA = 0.8 l sqrt(EA m) per segment (l = 21.25 "
+                    "m), damping ratio 0.8 of the segment's axial mode, as vfmoor's "
+                    "axial_damping = -0.8",
+        },
+        "time_steps": {"tScheme": TSCHEME, "dtC_coupling_s": case["dt_coupling"],
+                       "dt_output_s": case["dt_output"], "duration_s": case["duration"],
+                       "dtM_s": {n: runs[n]["dtM"] for n in ("coulomb", "fricdamp200", "nofriction")},
+                       "dtM_rule": f"{DTM_SOFT_S:g} s, or {DTM_STABILITY_FRACTION} x RK2's "
+                                   "friction-damper limit 2 m / (mu FricDamp), m = "
+                                   f"{node_mass(case):.1f} kg per node, whichever is smaller"},
+        "motion": {"fairlead_x": f"x0 + {case['surge_amplitude']:g} sin(2 pi t / "
+                                 f"{case['surge_period']:g}), y, z fixed, no ramp",
+                   "velocity": "secant (x(t + dtC) - x(t)) / dtC at each coupling step"},
+        "friction_model": {
+            "moordyn_law": "per node in contact: F = min(FricDamp mu |v_h|, StatDynFricScale-"
+                           "gated mu |B_z|), opposing v_h (Line::getStateDeriv); FricDamp in "
+                           "N s/m per node",
+            "laid_node_contact_force_N": laid_node_bz(case),
+            "saturation_speed_m_s": {f"FricDamp {fd:g}": laid_node_bz(case) / fd
+                                     for fd in (FRICDAMP_DEFAULT,) + SWEEP + (FRICDAMP_COULOMB,)},
+            "runs": {
+                "coulomb": f"REFERENCE -> {OUT_STEM}.csv: mu {mu:g}, FricDamp "
+                           f"{FRICDAMP_COULOMB:g} (saturates above ~0.15 mm/s)",
+                "fricdamp200": f"{OUT_STEM}_fricdamp200.csv: mu {mu:g}, MoorDyn's default "
+                               "FricDamp 200 (saturates above ~74 m/s: practically no friction)",
+                "nofriction": f"{OUT_STEM}_nofriction.csv: mu 0",
+            },
+        },
+        "channels": {
+            "time": "s",
+            "FairTen1": "N, |force on the coupled fairlead point| from moordyn.Step (= FairTen1)",
+            "AnchTen1": "N, MoorDyn's AnchTen1 channel = |Fnet of line node 0| (bottom segment "
+                        "tension + damping + the anchor node's half-segment weight and seabed "
+                        "force); equals the .out file's AnchTen1",
+            "FairFx1, FairFy1, FairFz1": "N, components of the force on the fairlead point "
+                                         "(pull of the line; +x towards the anchor, -z down)",
+            "AnchSegTen1": "N, |T + Td| of the bottom segment (GetLineNodeTen(line, 0)) = "
+                           "vfmoor's AnchTen definition (bottom element axial force)",
+        },
+        "stats_window": f"t >= {STATS_FROM_S:g} s",
+        "static_t0": run_summary(runs["coulomb"], case)["static_t0"],
+        "runs": {k: run_summary(r, case) for k, r in runs.items()},
+        "checks": checks,
+        "input_files": {k: runs[k]["input_file"] for k in ("coulomb", "fricdamp200", "nofriction")},
+        "files": {"reference_csv": f"tests/data/{OUT_STEM}.csv",
+                  "fricdamp200_csv": f"tests/data/{OUT_STEM}_fricdamp200.csv",
+                  "nofriction_csv": f"tests/data/{OUT_STEM}_nofriction.csv"},
+    }
+    jpath = args.out_dir / f"{OUT_STEM}.json"
+    jpath.write_text(json.dumps(doc, indent=1) + "\n")
+
+    print(f"\nMoorDyn {MOORDYN_VERSION}, {case['file']}: statistics over t >= {STATS_FROM_S:g} s (kN)")
+    print("| run | FricDamp | dtM | static FairTen1 | FairTen1 max | min | mean | std | "
+          "AnchTen1 max | min | mean | std | saturated |")
+    print("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
+    for name, r in runs.items():
+        s = ws[name]
+        f, a = s["FairTen1"], s["AnchTen1"]
+        fsat = friction_law_check(r)["fraction_saturated_mu_N"]
+        print(f"| {name} | {r['fricdamp'] if r['mu'] > 0 else 0:g} | {r['dtM']:g} | "
+              f"{r['data'][0, 1] / 1e3:.3f} | {f['max'] / 1e3:.3f} | {f['min'] / 1e3:.3f} | "
+              f"{f['mean'] / 1e3:.3f} | {f['std'] / 1e3:.3f} | {a['max'] / 1e3:.3f} | "
+              f"{a['min'] / 1e3:.3f} | {a['mean'] / 1e3:.3f} | {a['std'] / 1e3:.3f} | "
+              f"{'-' if fsat is None else f'{100 * fsat:.0f} %'} |")
+    if "dtM" in checks:
+        print("\ndtM halving, max |change| of FairTen1 / AnchTen1 statistics: " + ", ".join(
+            f"{n} {checks['dtM'][n]['max_abs_FairTen1_pct']:.4f} % / "
+            f"{checks['dtM'][n]['max_abs_AnchTen1_pct']:.4f} %"
+            for n in ("coulomb", "fricdamp200", "nofriction"))
+            + f" -> {'PASS' if checks['dtM']['pass'] else 'FAIL'}")
+    for n in ("coulomb", "fricdamp200"):
+        fl = checks["friction_law"][n]
+        print(f"friction law ({n}): {100 * fl['fraction_matching_law']:.1f} % of contact samples "
+              f"match, {100 * fl['fraction_saturated_mu_N']:.1f} % saturated at mu N, median "
+              f"friction {fl['friction_force_N']['median']:.3g} N at median speed "
+              f"{fl['contact_node_speed_m_s']['median']:.3g} m/s")
+    print(f"\nWrote {OUT_STEM}.csv, {OUT_STEM}_fricdamp200.csv, {OUT_STEM}_nofriction.csv and "
+          f"{jpath.name} in {args.out_dir}")
+    return 0 if checks.get("dtM", {}).get("pass", True) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
