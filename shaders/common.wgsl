@@ -27,9 +27,10 @@ struct LineReal {
     added_normal: real,
     added_tangential: real,
     displaced: real,
-    // seabed contact area of one node's share of one element [m^2]
+    // seabed contact area of one node's share of one element [m^2], and the friction anchor's
+    // damping per unit contact area [Pa s/m]
     contact_area_share: real,
-    _pad0: real,
+    shear_damping: real,
     _pad1: real,
 }
 
@@ -57,8 +58,7 @@ struct Globals {
     // the kinematics' time t_kin - t_epoch and t_kin [s] (see airy_at)
     wave_dt: real,
     wave_t: real,
-    // friction anchor damping [Pa s/m]
-    seabed_shear_damping: real,
+    _pad0: real,
     _pad1: real,
 }
 

@@ -7,11 +7,10 @@ struct SeabedParams {
     damping: real,
     friction: real,
     shear_stiffness: real,
-    shear_damping: real,
 }
 
 fn seabed_params(g: Globals) -> SeabedParams {
-    return SeabedParams(g.seabed_stiffness, g.seabed_damping, g.seabed_friction, g.seabed_shear_stiffness, g.seabed_shear_damping);
+    return SeabedParams(g.seabed_stiffness, g.seabed_damping, g.seabed_friction, g.seabed_shear_stiffness);
 }
 
 // The force on the node and its offset from its anchor after this step.
@@ -20,7 +19,7 @@ struct SeabedContact {
     ext: vec2<real>,
 }
 
-fn seabed_force(gap: real, v: vec3<real>, ext: vec2<real>, area: real, sb: SeabedParams) -> SeabedContact {
+fn seabed_force(gap: real, v: vec3<real>, ext: vec2<real>, area: real, shear_damping: real, sb: SeabedParams) -> SeabedContact {
     let none = vec2<real>(0.0, 0.0);
     if (gap >= 0.0) {
         return SeabedContact(vec3<real>(0.0, 0.0, 0.0), none);
@@ -31,10 +30,11 @@ fn seabed_force(gap: real, v: vec3<real>, ext: vec2<real>, area: real, sb: Seabe
         return SeabedContact(vec3<real>(0.0, 0.0, fz), none);
     }
     let ks = area * sb.shear_stiffness;
-    let cs = area * sb.shear_damping;
+    let cs = area * shear_damping;
     let f = -ks * ext - cs * v.xy;
     let trial = sqrt(f.x * f.x + f.y * f.y);
-    let limit = sb.friction * fz;
+    // The contact's elastic force bounds friction (its damping part would shake the limit).
+    let limit = sb.friction * (-area * sb.stiffness * gap);
     if (trial <= limit) {
         return SeabedContact(vec3<real>(f, fz), ext);
     }

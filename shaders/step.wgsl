@@ -89,7 +89,7 @@ fn node_increment(p: LineReal, g: Globals, gn: u32, node_ref: vec4<real>, disp: 
     // Two halves of the wet weight w l0.
     f.z = f.z - 0.5 * p.wet_weight * p.l0 - 0.5 * p.wet_weight * p.l0;
     let added = add_added_mass_share(add_added_mass_share(sym3_zero(), lo.xyz, c), hi.xyz, c);
-    let sb = seabed_force(gap, v, disp.xy - anchor, 2.0 * p.contact_area_share, seabed_params(g));
+    let sb = seabed_force(gap, v, disp.xy - anchor, 2.0 * p.contact_area_share, p.shear_damping, seabed_params(g));
     f = f + sb.force;
     return NodeStep(central_difference_increment(incr, f, p.node_mass, added, p.xi, h), disp.xy - sb.ext);
 }
@@ -283,7 +283,7 @@ fn end_forces(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgr
     var f = -(top.xyz * top.w);
     f = f + drag_share(w.velocity - vn, top.xyz, c) + fluid_inertia_share(w.acceleration, top.xyz, c);
     f.z = f.z - 0.5 * p.wet_weight * p.l0;
-    f = f + seabed_force(gap, vn, dn.xy - vec2<real>(dn4.w, in4.w), p.contact_area_share, seabed_params(g)).force;
+    f = f + seabed_force(gap, vn, dn.xy - vec2<real>(dn4.w, in4.w), p.contact_area_share, p.shear_damping, seabed_params(g)).force;
     // Bottom element.
     let d_bot = refs[er].xyz + nodes[2u * (nb + 1u)].xyz - nodes[2u * nb].xyz;
     var st_bot = elems[2u * eb].xy;

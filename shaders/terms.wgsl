@@ -77,7 +77,7 @@ fn test_seabed(@builtin(global_invocation_id) gid: vec3<u32>) {
     }
     let b = c * IN_STRIDE;
     let a = test_in[b];
-    let s = seabed_force(a.x, test_in[b + 1u].xyz, test_in[b + 2u].xy, a.y, seabed_params(globals));
+    let s = seabed_force(a.x, test_in[b + 1u].xyz, test_in[b + 2u].xy, a.y, lines[0].shear_damping, seabed_params(globals));
     test_out[c * OUT_STRIDE] = vec4<real>(s.force, 0.0);
     test_out[c * OUT_STRIDE + 1u] = vec4<real>(s.ext, 0.0, 0.0);
 }

@@ -50,7 +50,6 @@ fn seabed() -> SeabedParams {
         damping: 3.0e5,
         friction: 0.6,
         shear_stiffness: 3.0e6,
-        shear_damping: 3.0e5,
     }
 }
 
@@ -179,7 +178,8 @@ fn morison_matches_cpu() {
 #[test]
 fn seabed_matches_cpu() {
     let Some(ctx) = gpu() else { return };
-    let p = oc3_line();
+    let mut p = oc3_line();
+    p.shear_damping = p.critical_shear_damping(3.0e6);
     let sb = seabed();
     let mut rng = Rng(3);
     let cases: Vec<_> = (0..CASES)
@@ -207,7 +207,7 @@ fn seabed_matches_cpu() {
         let out = run_term(&ctx, prec, "test_seabed", &p, &sb, &cases).unwrap();
         let (mut cf, mut gf, mut ce, mut ge) = (vec![], vec![], vec![], vec![]);
         for (c, o) in cases.iter().zip(&out) {
-            let (f, e) = seabed_force_gap(c[0][0], v3(c[1]), [c[2][0], c[2][1]], c[0][1], &sb);
+            let (f, e) = seabed_force_gap(c[0][0], v3(c[1]), [c[2][0], c[2][1]], c[0][1], p.shear_damping, &sb);
             cf.push(f);
             gf.push(v3(o[0]));
             ce.push(V3::new(e[0], e[1], 0.0));

@@ -126,7 +126,6 @@ fn seabed(spec: &CaseFile, file: &Path) -> Result<SeabedParams, Error> {
     non_negative(file, "seabed.damping", sb.damping, "contact damping cbot in Pa s/m")?;
     non_negative(file, "seabed.friction", sb.friction, "Coulomb coefficient")?;
     let shear_stiffness = sb.shear_stiffness.unwrap_or(sb.stiffness);
-    let shear_damping = sb.shear_damping.unwrap_or(sb.damping);
     if sb.friction > 0.0 {
         positive(
             file,
@@ -135,19 +134,20 @@ fn seabed(spec: &CaseFile, file: &Path) -> Result<SeabedParams, Error> {
             "friction anchor stiffness per contact area in Pa/m (default: seabed.stiffness)",
         )?;
     }
-    non_negative(
-        file,
-        "seabed.shear_damping",
-        shear_damping,
-        "friction anchor damping per contact area in Pa s/m (default: seabed.damping)",
-    )?;
+    if let Some(c) = sb.shear_damping {
+        non_negative(
+            file,
+            "seabed.shear_damping",
+            c,
+            "friction anchor damping per contact area in Pa s/m (default: critical)",
+        )?;
+    }
     Ok(SeabedParams {
         z: -spec.environment.depth,
         stiffness: sb.stiffness,
         damping: sb.damping,
         friction: sb.friction,
         shear_stiffness,
-        shear_damping,
     })
 }
 
@@ -260,7 +260,12 @@ fn line(
         length: l.length,
         segments: l.segments as usize,
     };
-    Ok(LineParams::new(t, &geometry, spec.simulation.strain, env))
+    let mut p = LineParams::new(t, &geometry, spec.simulation.strain, env);
+    let sb = &spec.seabed;
+    p.shear_damping = sb
+        .shear_damping
+        .unwrap_or_else(|| p.critical_shear_damping(sb.shear_stiffness.unwrap_or(sb.stiffness)));
+    Ok(p)
 }
 
 /// `[statics]`.

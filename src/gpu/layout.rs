@@ -98,7 +98,7 @@ macro_rules! real_layouts {
                 pub added_tangential: $r,
                 pub displaced: $r,
                 pub contact_area_share: $r,
-                pub _pad0: $r,
+                pub shear_damping: $r,
                 pub _pad1: $r,
             }
 
@@ -117,7 +117,7 @@ macro_rules! real_layouts {
                 pub seabed_shear_stiffness: $r,
                 pub wave_dt: $r,
                 pub wave_t: $r,
-                pub seabed_shear_damping: $r,
+                pub _pad0: $r,
                 pub _pad1: $r,
             }
 
@@ -146,7 +146,7 @@ macro_rules! real_layouts {
                         added_tangential: m.added_tangential as $r,
                         displaced: m.displaced as $r,
                         contact_area_share: p.contact_area_share as $r,
-                        _pad0: 0.0,
+                        shear_damping: p.shear_damping as $r,
                         _pad1: 0.0,
                     }
                 }
@@ -167,7 +167,7 @@ macro_rules! real_layouts {
                         seabed_shear_stiffness: sb.shear_stiffness as $r,
                         wave_dt: g.wave_dt as $r,
                         wave_t: g.wave_t as $r,
-                        seabed_shear_damping: sb.shear_damping as $r,
+                        _pad0: 0.0,
                         _pad1: 0.0,
                     }
                 }

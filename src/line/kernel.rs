@@ -138,7 +138,7 @@ pub fn step_line<W: WaterKinematics>(
             let mut added = Sym3::default();
             hydro_weight_share::<W>(p, &lo, v_rel, a_w, &mut f, &mut added);
             hydro_weight_share::<W>(p, &hi, v_rel, a_w, &mut f, &mut added);
-            let (fs, a) = seabed_force(xj, v_j, anchor[j], area, seabed);
+            let (fs, a) = seabed_force(xj, v_j, anchor[j], area, p.shear_damping, seabed);
             f += fs;
             anchor[j] = a;
             let x_new = central_difference(xj, xp[j], f, mass, added, span.xi, h);
@@ -198,7 +198,15 @@ pub fn end_forces<W: WaterKinematics>(
     let mut added = Sym3::default();
     hydro_weight_share::<W>(p, &top, u - v(n), a_w, &mut f, &mut added);
     // The anchor of a copy: evaluating must not advance the friction state.
-    f += seabed_force(x[n], v(n), line.anchor[n], p.contact_area_share, seabed).0;
+    f += seabed_force(
+        x[n],
+        v(n),
+        line.anchor[n],
+        p.contact_area_share,
+        p.shear_damping,
+        seabed,
+    )
+    .0;
     let (mut s_bot, mut l_bot) = (line.sigma[0], line.length[0]);
     let bot = element(p, x[0], x[1], v(0), v(1), &mut s_bot, &mut l_bot);
     EndForces {

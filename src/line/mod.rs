@@ -52,6 +52,9 @@ pub struct LineParams {
     pub morison: MorisonShare,
     /// Seabed contact area of one node's share of one element, d l0 / 2 [m^2].
     pub contact_area_share: f64,
+    /// Damping of a node's friction anchor per unit contact area [Pa s/m] (physics/seabed.rs):
+    /// `[seabed] shear_damping`, else [`LineParams::critical_shear_damping`].
+    pub shear_damping: f64,
     /// Anchor position, global [m].
     pub anchor: V3,
     /// Fairlead position in the platform body frame about the reference point [m].
@@ -163,6 +166,7 @@ impl LineParams {
                 t.ca_tangential,
             ),
             contact_area_share: 0.5 * t.diameter * l0,
+            shear_damping: 0.0,
             anchor: g.anchor,
             fairlead_body: g.fairlead_body,
             type_name: t.name.clone(),
@@ -179,6 +183,15 @@ impl LineParams {
             area: self.area,
             measure: self.strain,
         }
+    }
+
+    /// The friction anchor's damping per unit contact area that damps an interior node critically
+    /// on an anchor spring of `shear_stiffness` per unit area [Pa/m], with the node's axial
+    /// inertia (its mass and tangential added mass): 2 sqrt(k m) / area [Pa s/m].
+    pub fn critical_shear_damping(&self, shear_stiffness: f64) -> f64 {
+        let area = 2.0 * self.contact_area_share;
+        let m = self.node_mass + 2.0 * self.morison.added_tangential;
+        2.0 * (shear_stiffness * area * m).sqrt() / area
     }
 
     /// Nodes N + 1.

@@ -113,7 +113,7 @@ pub fn stable_step(p: &LineParams, seabed: &SeabedParams) -> StableStep {
         let m_h = m_axial.min(m_normal);
         let w = (seabed.shear_stiffness * area / m_h).sqrt();
         let z = if w > 0.0 {
-            seabed.shear_damping * area / (2.0 * m_h * w)
+            p.shear_damping * area / (2.0 * m_h * w)
         } else {
             0.0
         };
@@ -186,7 +186,6 @@ mod tests {
             damping: 3e5,
             friction: 0.0,
             shear_stiffness: 3e6,
-            shear_damping: 3e5,
         };
         (LineParams::new(&t, &g, StrainMeasure::Engineering, &env), sb)
     }

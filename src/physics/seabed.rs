@@ -5,15 +5,17 @@
 //! on the node's contact area `d (l0_j + l0_{j+1}) / 2`, no suction.
 //!
 //! Friction: each node in contact is tied to a friction anchor on the seabed by a horizontal
-//! spring and damper (per unit contact area, like the normal contact: kbot and cbot unless
-//! `[seabed] shear_stiffness` and `shear_damping` say otherwise). While their force stays within
-//! mu N the node sticks; beyond it the force is mu N and the anchor slides along with the node
-//! (the anchor moves so that the spring alone carries mu N). A node that leaves the seabed takes
-//! its anchor with it. This is a real stick: a pull below mu N moves a node by at most
-//! mu N / k_s (3 mm for the OC3 chain at mu = 1), where a viscous law of any slope lets it creep
-//! at F / c for ever. The spring and damper have the normal contact's stiffness and damping, so
-//! the stable step they need is the normal contact's, taken with the node's smallest horizontal
-//! inertia (`crate::line::stability`).
+//! spring and damper per unit contact area: the normal contact's stiffness kbot unless
+//! `[seabed] shear_stiffness` says otherwise, and critical damping of the node on that spring
+//! unless `shear_damping` does (the line's own, [`crate::line::LineParams::shear_damping`]).
+//! While their force stays within mu N the node sticks; beyond it the force is mu N and the
+//! anchor slides along with the node (the anchor moves so that the spring alone carries mu N).
+//! N is the contact's elastic force (kbot times the penetration, times the area): its damping
+//! part follows the lagged vertical velocity and would shake the limit. A node that leaves the
+//! seabed takes its anchor with it. This is a real stick: a pull below mu N moves a node by at
+//! most mu N / k_s (3 mm for the OC3 chain at mu = 1), where a viscous law of any slope lets it
+//! creep at F / c for ever. The stable step of the spring and damper is taken with the node's
+//! smallest horizontal inertia (`crate::line::stability`).
 
 use crate::vec3::V3;
 use serde::{Deserialize, Serialize};
@@ -31,17 +33,23 @@ pub struct SeabedParams {
     pub friction: f64,
     /// Horizontal stiffness of the friction anchor per unit contact area [Pa/m].
     pub shear_stiffness: f64,
-    /// Horizontal damping of the friction anchor per unit contact area [Pa s/m].
-    pub shear_damping: f64,
 }
 
 /// Seabed force on a node at height `gap = z - z_bot` above the seabed [m] (the input the GPU
 /// twin gets: its positions are stored relative to the seabed), moving at `v` [m/s], with contact
-/// area `area` [m^2] and its horizontal offset from its friction anchor `ext` = x_h - a [m].
-/// Returns the force [N] and the offset after this step (the anchor moves when the node slides,
-/// and sits under the node out of contact).
+/// area `area` [m^2], its horizontal offset from its friction anchor `ext` = x_h - a [m] and the
+/// anchor's damping per unit area `shear_damping` [Pa s/m]. Returns the force [N] and the offset
+/// after this step (the anchor moves when the node slides, and sits under the node out of
+/// contact).
 #[inline(always)]
-pub fn seabed_force_gap(gap: f64, v: V3, ext: [f64; 2], area: f64, sb: &SeabedParams) -> (V3, [f64; 2]) {
+pub fn seabed_force_gap(
+    gap: f64,
+    v: V3,
+    ext: [f64; 2],
+    area: f64,
+    shear_damping: f64,
+    sb: &SeabedParams,
+) -> (V3, [f64; 2]) {
     if gap >= 0.0 {
         return (V3::ZERO, [0.0, 0.0]);
     }
@@ -50,10 +58,10 @@ pub fn seabed_force_gap(gap: f64, v: V3, ext: [f64; 2], area: f64, sb: &SeabedPa
     if fz <= 0.0 || sb.friction <= 0.0 {
         return (V3::new(0.0, 0.0, fz), [0.0, 0.0]);
     }
-    let (ks, cs) = (area * sb.shear_stiffness, area * sb.shear_damping);
+    let (ks, cs) = (area * sb.shear_stiffness, area * shear_damping);
     let (fx, fy) = (-ks * ext[0] - cs * v.x, -ks * ext[1] - cs * v.y);
     let trial = (fx * fx + fy * fy).sqrt();
-    let limit = sb.friction * fz;
+    let limit = sb.friction * (-area * sb.stiffness * gap);
     if trial <= limit {
         return (V3::new(fx, fy, fz), ext);
     }
@@ -66,9 +74,16 @@ pub fn seabed_force_gap(gap: f64, v: V3, ext: [f64; 2], area: f64, sb: &SeabedPa
 /// As [`seabed_force_gap`] for a node at `x` with its friction anchor at `anchor` (x, y) [m];
 /// returns the force and the anchor after this step.
 #[inline(always)]
-pub fn seabed_force(x: V3, v: V3, anchor: [f64; 2], area: f64, sb: &SeabedParams) -> (V3, [f64; 2]) {
+pub fn seabed_force(
+    x: V3,
+    v: V3,
+    anchor: [f64; 2],
+    area: f64,
+    shear_damping: f64,
+    sb: &SeabedParams,
+) -> (V3, [f64; 2]) {
     let ext = [x.x - anchor[0], x.y - anchor[1]];
-    let (f, e) = seabed_force_gap(x.z - sb.z, v, ext, area, sb);
+    let (f, e) = seabed_force_gap(x.z - sb.z, v, ext, area, shear_damping, sb);
     (f, [x.x - e[0], x.y - e[1]])
 }
 
@@ -83,14 +98,13 @@ mod tests {
             damping: 3.0e5,
             friction: mu,
             shear_stiffness: 3.0e6,
-            shear_damping: 3.0e5,
         }
     }
 
     #[test]
     fn no_force_above_seabed_and_the_anchor_follows() {
         let x = V3::new(4.0, -2.0, -319.999);
-        let (f, a) = seabed_force(x, V3::new(1.0, 0.0, -1.0), [0.0, 0.0], 2.7, &sb(0.5));
+        let (f, a) = seabed_force(x, V3::new(1.0, 0.0, -1.0), [0.0, 0.0], 2.7, 1e5, &sb(0.5));
         assert_eq!(f, V3::ZERO);
         assert_eq!(a, [4.0, -2.0]);
     }
@@ -105,6 +119,7 @@ mod tests {
             V3::new(0.0, 0.0, -0.01),
             [0.0, 0.0],
             a,
+            1e5,
             &sb(0.0),
         );
         let expected = a * (3.0e6 * 0.0026 + 3.0e5 * 0.01);
@@ -120,6 +135,7 @@ mod tests {
             V3::new(0.0, 0.0, 1.0),
             [0.0, 0.0],
             2.7,
+            1e5,
             &sb(0.3),
         );
         assert_eq!(f, V3::ZERO);
@@ -131,20 +147,20 @@ mod tests {
         let x = V3::new(1.0, 0.0, -320.003);
         let fz = a * 3.0e6 * 0.003;
         // 1 mm from its anchor at rest: the spring a k_s 1e-3 = 8.1 kN < 0.6 fz = 14.6 kN, held.
-        let (f, anchor) = seabed_force(x, V3::ZERO, [0.999, 0.0], a, &sb(0.6));
+        let (f, anchor) = seabed_force(x, V3::ZERO, [0.999, 0.0], a, 1e5, &sb(0.6));
         assert!((f.x + a * 3.0e6 * 1e-3).abs() < 1e-6, "{f:?}");
         assert_eq!(anchor, [0.999, 0.0]);
         // 1 cm away and moving: the trial force exceeds mu N, which it is cut to, opposite the
         // offset; the anchor moves to mu N / k_s behind the node.
         let v = V3::new(0.3, -0.4, 0.0);
-        let (f, anchor) = seabed_force(x, v, [0.99, 0.0], a, &sb(0.6));
+        let (f, anchor) = seabed_force(x, v, [0.99, 0.0], a, 1e5, &sb(0.6));
         let fh = (f.x * f.x + f.y * f.y).sqrt();
         assert!((fh - 0.6 * fz).abs() < 1e-9 * fz);
         assert!(f.x < 0.0);
         let back = ((x.x - anchor[0]).powi(2) + (x.y - anchor[1]).powi(2)).sqrt();
         assert!((back - 0.6 * fz / (a * 3.0e6)).abs() < 1e-12);
         // Without friction the node slides freely.
-        let (f, _) = seabed_force(x, v, [0.0, 0.0], a, &sb(0.0));
+        let (f, _) = seabed_force(x, v, [0.0, 0.0], a, 1e5, &sb(0.0));
         assert_eq!((f.x, f.y), (0.0, 0.0));
     }
 }

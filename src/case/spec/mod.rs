@@ -189,7 +189,7 @@ pub struct SeabedSpec {
     #[serde(default)]
     pub shear_stiffness: Option<f64>,
     /// Horizontal damping of a node's friction anchor per unit contact area [Pa s/m]. Default:
-    /// `damping`.
+    /// critical damping of each line's node on its anchor spring, 2 sqrt(k m) / a.
     #[serde(default)]
     pub shear_damping: Option<f64>,
     /// No longer used (the speed scale of an earlier smoothed friction law, which did not stick);
