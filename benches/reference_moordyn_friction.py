@@ -346,8 +346,52 @@ def norm3(v):
     return math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
 
 
-def run_moordyn(case, name, mu, fricdamp, dtm, verbose=False, keep_tmp=False):
-    """One run; returns a dict with the sampled rows and the friction diagnostics."""
+def static_state(case, workroot, verbose=False):
+    """MoorDyn's static solve, once, on the frictionless twin at dtM = DTM_SOFT_S: saves the state
+    file every run starts from and returns (path, t = 0 row, solve wall time, log warnings).
+
+    Why a twin: MoorDyn's IC solver integrates in pseudo time with the run's dtM, so at the
+    dtM = 2e-5 s a stiff FricDamp needs it does not converge within TmaxIC = 1000 s (residual
+    7e-3 m/s^2, against 9e-5 at 5e-4 s) and would take ~40x longer. MoorDyn's friction vanishes
+    at rest (F = FricDamp mu |v|), so the frictionless equilibrium is also the friction model's
+    static state; every run loads it with Init_NoIC + LoadState (bit-identical continuation,
+    checked), so all runs start from the same state."""
+    import moordyn
+    options = moordyn_options(case, 0.0, FRICDAMP_DEFAULT, DTM_SOFT_S)
+    dat = workroot / "friction_chain_static.dat"
+    dat.write_text(moordyn_input(case, options, "vfmoor friction_chain reference, static solve"))
+    x0 = list(case["fairlead"])
+    old = os.getcwd()
+    os.chdir(workroot)
+    try:
+        with _Quiet(workroot / "static_console.log", not verbose):
+            system = moordyn.Create(str(dat))
+            t0 = time.perf_counter()
+            err = moordyn.Init(system, x0, [0.0, 0.0, 0.0])
+            t_init = time.perf_counter() - t0
+        if err != moordyn.ERRCODE_SUCCESS:
+            raise RuntimeError(f"moordyn.Init returned {err}")
+        line = moordyn.GetLine(system, 1)
+        f = moordyn.GetPointForce(moordyn.GetPoint(system, 2))
+        fa = moordyn.GetLineNodeForce(line, 0)
+        ta = moordyn.GetLineNodeTen(line, 0)
+        row = [0.0, norm3(f), norm3(fa), f[0], f[1], f[2], norm3(ta)]
+        state = workroot / "static.state"
+        moordyn.SaveState(system, str(state))
+        moordyn.Close(system)
+    finally:
+        os.chdir(old)
+    log = (workroot / "friction_chain_static.log")
+    text = log.read_text(errors="replace") if log.exists() else ""
+    console = (workroot / "static_console.log")
+    ctext = console.read_text(errors="replace") if console.exists() else ""
+    ic_lines = [l.strip() for l in (text + ctext).splitlines()
+                if "Remaining error" in l or "Best score" in l]
+    return state, row, t_init, options, ic_lines
+
+
+def run_moordyn(case, name, mu, fricdamp, dtm, state, static_row, verbose=False, keep_tmp=False):
+    """One run from the saved static state; returns the sampled rows and friction diagnostics."""
     import numpy as np
     import moordyn
 
@@ -374,14 +418,14 @@ def run_moordyn(case, name, mu, fricdamp, dtm, verbose=False, keep_tmp=False):
             if moordyn.NCoupledDOF(system) != 3:
                 raise RuntimeError("expected 3 coupled DOFs")
             t0 = time.perf_counter()
-            err = moordyn.Init(system, x0, [0.0, 0.0, 0.0])
+            err = moordyn.Init_NoIC(system, x0, [0.0, 0.0, 0.0])
+            if err != moordyn.ERRCODE_SUCCESS:
+                raise RuntimeError(f"moordyn.Init_NoIC returned {err}")
+            moordyn.LoadState(system, str(state))
             t_init = time.perf_counter() - t0
-        if err != moordyn.ERRCODE_SUCCESS:
-            raise RuntimeError(f"moordyn.Init returned {err}")
         if not verbose:
             moordyn.SetVerbosity(system, moordyn.LEVEL_ERR)
         line = moordyn.GetLine(system, 1)
-        point = moordyn.GetPoint(system, 2)
 
         def sample(t, f):
             fa = moordyn.GetLineNodeForce(line, 0)
@@ -398,7 +442,7 @@ def run_moordyn(case, name, mu, fricdamp, dtm, verbose=False, keep_tmp=False):
                     out.append((i, v[0], v[1], b[0], b[1], b[2]))
             return out
 
-        rows = [sample(0.0, moordyn.GetPointForce(point))]
+        rows = [list(static_row)]  # forces are not evaluated until the first Step
         snaps = []
 
         def pos(t):
@@ -437,8 +481,7 @@ def run_moordyn(case, name, mu, fricdamp, dtm, verbose=False, keep_tmp=False):
 
 
 def _run_job(job):
-    case, name, mu, fricdamp, dtm, verbose, keep_tmp = job
-    return run_moordyn(case, name, mu, fricdamp, dtm, verbose, keep_tmp)
+    return run_moordyn(*job)
 
 
 # --------------------------------------------------------------------------------------------
@@ -556,7 +599,13 @@ def main(argv):
             jobs += [(f"fricdamp{fd:.0e}", mu, fd, dtm_for(case, mu, fd)) for fd in SWEEP]
     # Longest first, so that parallel jobs finish together.
     jobs.sort(key=lambda j: -1.0 / j[3])
-    payload = [(case, n, m, fd, dt, args.verbose, args.keep_tmp) for n, m, fd, dt in jobs]
+    workroot = Path(tempfile.mkdtemp(prefix="vfmoor-md-fric-static-"))
+    state, static_row, t_static, static_options, ic_lines = static_state(case, workroot,
+                                                                         args.verbose)
+    print(f"[static] frictionless twin, dtM {DTM_SOFT_S:g} s: {t_static:.1f} s; "
+          f"FairTen1 {static_row[1]:.3f} N; {'; '.join(ic_lines)}", file=sys.stderr)
+    payload = [(case, n, m, fd, dt, state, static_row, args.verbose, args.keep_tmp)
+               for n, m, fd, dt in jobs]
     if args.jobs > 1:
         from concurrent.futures import ProcessPoolExecutor
         with ProcessPoolExecutor(max_workers=args.jobs) as ex:
@@ -564,6 +613,10 @@ def main(argv):
     else:
         results = [_run_job(p) for p in payload]
     runs = {r["name"]: r for r in results}
+    if args.keep_tmp:
+        print(f"[static] work folder kept: {workroot}", file=sys.stderr)
+    else:
+        shutil.rmtree(workroot, ignore_errors=True)
 
     checks = {}
     ws = {k: window_stats(r) for k, r in runs.items()}
@@ -631,6 +684,17 @@ def main(argv):
                        "dtM_rule": f"{DTM_SOFT_S:g} s, or {DTM_STABILITY_FRACTION} x RK2's "
                                    "friction-damper limit 2 m / (mu FricDamp), m = "
                                    f"{node_mass(case):.1f} kg per node, whichever is smaller"},
+        "static_initialisation": {
+            "method": "MoorDyn's own static solve (moordyn.Init) on the frictionless twin of the "
+                      f"model at dtM = {DTM_SOFT_S:g} s; every run starts from its saved state "
+                      "(Init_NoIC + LoadState). MoorDyn's friction is zero at rest, so this is "
+                      "the friction model's static state too; it keeps the IC independent of "
+                      "the run's dtM (MoorDyn's IC solver does not converge within TmaxIC at "
+                      "dtM = 2e-5 s).",
+            "moordyn_ic_log": ic_lines,
+            "options": {name: v for v, name, _ in static_options},
+            "wall_s": t_static,
+        },
         "motion": {"fairlead_x": f"x0 + {case['surge_amplitude']:g} sin(2 pi t / "
                                  f"{case['surge_period']:g}), y, z fixed, no ramp",
                    "velocity": "secant (x(t + dtC) - x(t)) / dtC at each coupling step"},

@@ -33,6 +33,7 @@ fn oc3_line() -> LineParams {
         cd_tangential: 0.1,
         ca_normal: 1.0,
         ca_tangential: 0.2,
+        plausibility_check: true,
     };
     let g = LineGeometry {
         anchor: V3::new(853.87, 0.0, -320.0),

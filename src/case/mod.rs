@@ -4,7 +4,7 @@
 //!
 //! - [`model`]: the resolved case;
 //! - [`validate`]: the tables of a case, each by its own function, and the mooring step;
-//! - [`platform`]: the floating system of a coupled case and its sea;
+//! - [`sea`]: the sea of `[waves]`; [`platform`]: the floating system of a coupled case;
 //! - [`motion`]: prescribed motion, sinusoids or a table;
 //! - [`ensemble`]: `[ensemble]` and `[fatigue]`, and the inputs a realization draws;
 //! - [`describe`]: what `vfmoor check` prints.
@@ -16,6 +16,7 @@ pub mod model;
 pub mod motion;
 pub mod overrides;
 pub mod platform;
+pub mod sea;
 pub mod spec;
 pub mod validate;
 
@@ -101,7 +102,8 @@ impl Case {
         for x in inputs {
             ensemble::apply_input(&mut spec, &x.key, x.value);
         }
-        platform::resolve_coupled(&spec, &self.system.env, &self.path)?.ok_or_else(|| {
+        let waves = sea::sea(&spec, &self.system.env, &self.path)?;
+        platform::resolve_coupled(&spec, &self.system.env, &self.path, waves)?.ok_or_else(|| {
             Error::input(
                 &self.path,
                 "platform",

@@ -42,6 +42,9 @@ pub struct Case {
     pub output_every: usize,
     pub mooring: MooringStep,
     pub statics: StaticsOptions,
+    /// The sea (`[waves]`, else still water with the current): what the lines of a
+    /// prescribed-motion run see; a coupled run's platform and lines see its realization's.
+    pub sea: Waves,
     /// The floating platform and its sea, for a coupled run.
     pub coupled: Option<Coupled>,
     /// What the case asked for that is used differently or not at all, said once by every

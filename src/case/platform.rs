@@ -1,9 +1,9 @@
 //! The floating system of a coupled case: `[[bodies]]`, `[platform]`, `[rotor]`, `[wind]` and
-//! `[waves]` resolved into the platform model and its sea, each part by its own function.
+//! the sea of `[waves]` resolved into the platform model, each part by its own function.
 
 use super::checks::{non_negative, positive};
 use super::model::Coupled;
-use super::spec::{CaseFile, MorisonSpec, RotorSpec, WavesSpec};
+use super::spec::{CaseFile, MorisonSpec, RotorSpec};
 use crate::line::Environment;
 use crate::platform::mass::Component;
 use crate::platform::model::{PlatformModel, Rotor, Strip};
@@ -12,8 +12,14 @@ use crate::Error;
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 use std::path::Path;
 
-/// The platform and its sea, or `None` for a case without `[platform]`.
-pub fn resolve_coupled(spec: &CaseFile, env: &Environment, file: &Path) -> Result<Option<Coupled>, Error> {
+/// The platform in `waves` (the case's sea, [`super::sea::sea`]), or `None` for a case without
+/// `[platform]`.
+pub fn resolve_coupled(
+    spec: &CaseFile,
+    env: &Environment,
+    file: &Path,
+    waves: Waves,
+) -> Result<Option<Coupled>, Error> {
     let Some(p) = &spec.platform else { return Ok(None) };
     let comps = bodies(spec, file)?;
     positive(
@@ -31,10 +37,6 @@ pub fn resolve_coupled(spec: &CaseFile, env: &Environment, file: &Path) -> Resul
         let d = w.direction.to_radians();
         Vector3::new(w.speed * d.cos(), w.speed * d.sin(), 0.0)
     });
-    let waves = match &spec.waves {
-        None => Waves::still(env.depth, env.current),
-        Some(w) => waves(w, env, file)?,
-    };
     let mass = crate::platform::mass::assemble(&comps);
     let added_mass = PlatformModel::strip_added_mass(&strips, env.rho_water);
     let mut model = PlatformModel {
@@ -127,6 +129,7 @@ fn morison_strips(m: &MorisonSpec, i: usize, file: &Path) -> Result<Vec<Strip>, 
 fn rotor(r: &RotorSpec, file: &Path) -> Result<Rotor, Error> {
     positive(file, "rotor.diameter", r.diameter, "rotor diameter in m")?;
     non_negative(file, "rotor.spin_inertia", r.spin_inertia, "spin inertia in kg m2")?;
+    non_negative(file, "rotor.rho_air", r.rho_air, "air density in kg/m3, e.g. 1.225")?;
     let ct_table: Vec<(f64, f64)> = match &r.ct_table {
         Some(t) => t.iter().map(|a| (a[0], a[1])).collect(),
         None => crate::platform::nrel5mw::CT_TABLE.to_vec(),
@@ -147,59 +150,4 @@ fn rotor(r: &RotorSpec, file: &Path) -> Result<Rotor, Error> {
         ct_table,
         rho_air: r.rho_air,
     })
-}
-
-/// The sea of `[waves]`: still water, a regular wave or a JONSWAP sea, with the current.
-pub fn waves(w: &WavesSpec, env: &Environment, file: &Path) -> Result<Waves, Error> {
-    let current = env.current;
-    let need = |v: Option<f64>, key: &str, what: &str| {
-        v.filter(|x| *x > 0.0).ok_or_else(|| {
-            Error::input(
-                file,
-                format!("waves.{key}"),
-                format!("is missing or not positive for kind = \"{}\"", w.kind),
-                format!("give the {what}"),
-            )
-        })
-    };
-    match w.kind.as_str() {
-        "still" => Ok(Waves::still(env.depth, current)),
-        "regular" => Ok(Waves::regular(
-            need(w.height, "height", "wave height in m")?,
-            need(w.period, "period", "wave period in s")?,
-            w.direction,
-            env.depth,
-            env.gravity,
-            w.ramp,
-            current,
-        )),
-        "jonswap" => {
-            if w.components == 0 {
-                return Err(Error::input(
-                    file,
-                    "waves.components",
-                    "= 0",
-                    "use 100 or more components",
-                ));
-            }
-            Ok(Waves::jonswap(
-                need(w.hs, "hs", "significant wave height in m")?,
-                need(w.tp, "tp", "peak period in s")?,
-                w.gamma,
-                w.components,
-                w.seed,
-                w.direction,
-                env.depth,
-                env.gravity,
-                w.ramp,
-                current,
-            ))
-        }
-        k => Err(Error::input(
-            file,
-            "waves.kind",
-            format!("\"{k}\" is not a wave kind"),
-            "use \"still\", \"regular\" or \"jonswap\"",
-        )),
-    }
 }

@@ -6,6 +6,7 @@ use super::ensemble::{check_vary_targets, validate_ensemble};
 use super::model::{Case, MooringStep};
 use super::motion::resolve_motion;
 use super::platform::resolve_coupled;
+use super::sea;
 use super::spec::{CaseFile, LineSpec, MooringDt, SimulationSpec, StabilityCheck};
 use crate::kinematics::UniformCurrent;
 use crate::line::stability::{auto_substeps, stable_step, StepLimit};
@@ -44,7 +45,8 @@ pub fn validate(spec: CaseFile, file: &Path) -> Result<Case, Error> {
     let mut notes = vec![];
     let mooring = choose_mooring_step(&system, sim, file, &mut notes)?;
     let statics = statics(&spec, file)?;
-    let coupled = resolve_coupled(&spec, &env, file)?;
+    let sea = sea::sea(&spec, &env, file)?;
+    let coupled = resolve_coupled(&spec, &env, file, sea.clone())?;
     validate_ensemble(&spec, file)?;
     check_vary_targets(&spec, file)?;
     if coupled.is_some() && spec.motion.is_some() {
@@ -63,6 +65,7 @@ pub fn validate(spec: CaseFile, file: &Path) -> Result<Case, Error> {
         ));
     }
     Ok(Case {
+        sea,
         notes,
         coupled,
         path: file.to_path_buf(),
@@ -180,6 +183,9 @@ fn line_types(spec: &CaseFile, file: &Path) -> Result<(), Error> {
         ] {
             non_negative(file, &k(name), v, "coefficient")?;
         }
+        if t.plausibility_check {
+            plausible(file, i, t)?;
+        }
         if spec.line_types[..i].iter().any(|o| o.name == t.name) {
             return Err(Error::input(
                 file,
@@ -188,6 +194,67 @@ fn line_types(spec: &CaseFile, file: &Path) -> Result<(), Error> {
                 "give each line type a unique name",
             ));
         }
+    }
+    Ok(())
+}
+
+/// Values of line type `i` that a real line cannot have, refused with the unit mistake they look
+/// like (`plausibility_check = false` on the type says they are meant).
+fn plausible(file: &Path, i: usize, t: &LineType) -> Result<(), Error> {
+    let k = |f: &str| format!("line_types[{i}].{f}");
+    let meant = "or set plausibility_check = false on this line type if the value is meant";
+    if t.diameter > 2.0 {
+        return Err(Error::input(
+            file,
+            k("diameter"),
+            format!("= {} m is not a mooring line's diameter", t.diameter),
+            format!(
+                "give it in metres: {} mm is {} m; {meant}",
+                t.diameter,
+                t.diameter / 1e3
+            ),
+        ));
+    }
+    let area = std::f64::consts::PI * t.diameter * t.diameter / 4.0;
+    let density = t.mass_per_length / area;
+    if !(50.0..=25_000.0).contains(&density) {
+        let guess = if density > 25_000.0 {
+            format!(
+                "is the mass per length in g/m? {} g/m is {} kg/m",
+                t.mass_per_length,
+                t.mass_per_length / 1e3
+            )
+        } else {
+            "check the mass per length [kg/m] against the diameter [m]".to_string()
+        };
+        return Err(Error::input(
+            file,
+            k("mass_per_length"),
+            format!(
+                "= {} kg/m on a {} m diameter is a material density of {density:.0} kg/m3 (steel chain is about 12,000, \
+                 polyester about 1,400)",
+                t.mass_per_length, t.diameter
+            ),
+            format!("{guess}; {meant}"),
+        ));
+    }
+    let c = (t.ea / t.mass_per_length).sqrt();
+    if !(100.0..=20_000.0).contains(&c) {
+        let guess = if c < 100.0 {
+            format!("is EA in kN? {} kN is {:e} N", t.ea, t.ea * 1e3)
+        } else {
+            "check EA [N] against the mass per length [kg/m]".to_string()
+        };
+        return Err(Error::input(
+            file,
+            k("ea"),
+            format!(
+                "= {} N on {} kg/m gives an axial wave speed sqrt(EA / m) of {c:.0} m/s (chain and wire about 2,000, \
+                 synthetic ropes 500 to 2,000)",
+                t.ea, t.mass_per_length
+            ),
+            format!("{guess}; {meant}"),
+        ));
     }
     Ok(())
 }
@@ -222,6 +289,25 @@ fn line(
     }
     let anchor = V3::from_array(l.anchor);
     let tol = 1e-6 * env.depth;
+    if anchor.z > 0.0 {
+        return Err(Error::input(
+            file,
+            k("anchor"),
+            format!(
+                "z = {} m is above the water surface (z = 0; the seabed is at z = {} m)",
+                anchor.z, -env.depth
+            ),
+            format!(
+                "z is up from the still water level: an anchor on the seabed has z = {}{}",
+                -env.depth,
+                if (anchor.z - env.depth).abs() <= tol {
+                    " (the sign looks flipped)"
+                } else {
+                    ""
+                }
+            ),
+        ));
+    }
     if anchor.z < -env.depth - tol {
         return Err(Error::input(
             file,

@@ -64,12 +64,14 @@ impl Layout {
         Layout { blocks, n_lines, names }
     }
 
-    /// A prescribed-motion run: line tensions and forces, then the prescribed offsets.
-    pub fn prescribed(n_lines: usize) -> Layout {
-        Layout::new(
-            vec![Block::FairTen, Block::AnchTen, Block::FairForce, Block::Platform],
-            n_lines,
-        )
+    /// A prescribed-motion run: line tensions and forces, then the prescribed offsets, and the
+    /// wave elevation when there are waves.
+    pub fn prescribed(n_lines: usize, waves: bool) -> Layout {
+        let mut blocks = vec![Block::FairTen, Block::AnchTen, Block::FairForce, Block::Platform];
+        if waves {
+            blocks.push(Block::WaveElev);
+        }
+        Layout::new(blocks, n_lines)
     }
 
     /// A coupled run: the platform and the sea, the lines, the rotor.

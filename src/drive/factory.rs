@@ -105,11 +105,17 @@ pub enum Water<'a> {
 }
 
 impl<'a> Water<'a> {
-    /// The case's own water: its sea for a coupled case with waves, else still water.
+    /// The case's own water: its sea when it has waves (the coupled case's, or `[waves]` for
+    /// prescribed motion), else still water.
     pub fn of(case: &'a Case) -> Water<'a> {
-        match &case.coupled {
-            Some(cp) if !cp.waves.components.is_empty() => Water::One(&cp.waves),
-            _ => Water::Still,
+        let sea = match &case.coupled {
+            Some(cp) => &cp.waves,
+            None => &case.sea,
+        };
+        if sea.components.is_empty() {
+            Water::Still
+        } else {
+            Water::One(sea)
         }
     }
 

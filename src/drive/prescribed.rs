@@ -30,7 +30,7 @@ impl<'a> Prescribed<'a> {
         fairleads(case, &Pose::from_dofs_deg(dofs), &mut from);
         Prescribed {
             case,
-            layout: Layout::prescribed(n_lines),
+            layout: Layout::prescribed(n_lines, !case.sea.components.is_empty()),
             backend,
             to: from.clone(),
             from,
@@ -74,7 +74,7 @@ impl Driver for Prescribed<'_> {
         Frame {
             forces: self.backend.end_forces(),
             dofs: self.dofs,
-            wave_elevation: 0.0,
+            wave_elevation: self.case.sea.elevation(0.0, 0.0, self.steps_done as f64 * self.case.dt),
             thrust: 0.0,
             rotor_rpm: 0.0,
         }

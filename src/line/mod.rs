@@ -95,6 +95,15 @@ pub struct LineType {
     /// Tangential added-mass coefficient [-]. Default 0.
     #[serde(default)]
     pub ca_tangential: f64,
+    /// Whether the case check refuses values that look like a unit mistake (a diameter over
+    /// 2 m, a material density outside 50 to 25,000 kg/m3, an axial wave speed sqrt(EA / m)
+    /// outside 100 to 20,000 m/s). Default true; false says the values are meant.
+    #[serde(default = "default_true")]
+    pub plausibility_check: bool,
+}
+
+fn default_true() -> bool {
+    true
 }
 
 fn default_cdn() -> f64 {

@@ -173,6 +173,7 @@ mod tests {
             cd_tangential: 0.1,
             ca_normal: 1.0,
             ca_tangential: 0.0,
+            plausibility_check: true,
         };
         let g = LineGeometry {
             anchor: V3::new(853.87, 0.0, -320.0),
