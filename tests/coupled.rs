@@ -4,12 +4,10 @@
 
 mod common;
 use common::*;
-use nalgebra::{Matrix3, Vector3, Vector6};
+use nalgebra::{Matrix3, Vector3};
 use vfmoor::backend::BackendChoice;
 use vfmoor::case::Case;
 use vfmoor::drive::{run, RunOptions};
-use vfmoor::motion::Pose;
-use vfmoor::platform::kinematics::t_gb;
 
 /// Runs a case and returns (header, rows) of its time series.
 fn series(case: &Case) -> (Vec<String>, Vec<Vec<f64>>) {
@@ -67,9 +65,58 @@ fn cycles(t: &[f64], y: &[f64]) -> (Vec<f64>, Vec<f64>) {
 fn mass_properties_match_the_published_system() {
     let c = case("oc3_hywind.toml", &[]);
     let mp = &c.coupled.as_ref().unwrap().model.mass;
-    // method.md section 4: about 8,066,048 kg with the centre of mass near 78 m below the SWL.
-    assert!((mp.mass - 8_066_048.0).abs() < 1.0);
+    // Published numbers, Jonkman (2010), NREL/TP-500-47535 (restated in method.md section 4): the
+    // whole system is 8,066,048 kg (rotor-nacelle assembly 350,000 + tower 249,718 + platform
+    // with ballast 7,466,330 kg) with its centre of mass "near 78 m" below the SWL. The mass is
+    // published to the kilogram: tolerance 0.5 kg (measured 0). The centre of mass is published to
+    // two digits: tolerance 0.5 m, set by that (measured -78.0007 m).
+    println!(
+        "assembled: {:.1} kg (published 8,066,048 kg), centre of mass z {:.4} m (published about -78 m)",
+        mp.mass, mp.cm.z
+    );
+    assert!((mp.mass - 8_066_048.0).abs() < 0.5);
     assert!((mp.cm.z + 78.0).abs() < 0.5, "{}", mp.cm.z);
+    // An independent computation, done differently: each body as six point masses m/6 at
+    // +-a_x, +-a_y, +-a_z about its centre, with a_x^2 = 3 (Iyy + Izz - Ixx) / (2 m) etc. (so that
+    // the six reproduce its principal inertia), and the whole system's mass, centre of mass and
+    // inertia about O_t by direct summation over the 24 points, sum m_i (|r_i|^2 I - r_i r_i^T),
+    // with no parallel-axis formula. Round-off only: measured 0 to 3e-16; tolerance 1e-13 of
+    // the largest inertia (machine round-off, not tightened further).
+    let (mut m, mut first, mut j) = (0.0, Vector3::zeros(), Matrix3::zeros());
+    for b in &c.spec.bodies {
+        let [ixx, iyy, izz] = b.inertia;
+        let a = [
+            (1.5 * (iyy + izz - ixx) / b.mass).max(0.0).sqrt(),
+            (1.5 * (ixx + izz - iyy) / b.mass).max(0.0).sqrt(),
+            (1.5 * (ixx + iyy - izz) / b.mass).max(0.0).sqrt(),
+        ];
+        for k in 0..3 {
+            for sign in [-1.0, 1.0] {
+                let mut r = Vector3::new(b.cm[0], b.cm[1], b.cm[2]);
+                r[k] += sign * a[k];
+                let mi = b.mass / 6.0;
+                m += mi;
+                first += r * mi;
+                j += (Matrix3::identity() * r.norm_squared() - r * r.transpose()) * mi;
+            }
+        }
+    }
+    let cm = first / m;
+    let scale = j.abs().max();
+    let (em, ec, ej) = (
+        rel(mp.mass, m),
+        (mp.cm - cm).norm(),
+        (mp.inertia - j).abs().max() / scale,
+    );
+    println!(
+        "point masses: mass {m:.1} kg ({em:.1e}), centre of mass {:.6?} m ({ec:.1e} m), inertia about O_t diag {:.6e} {:.6e} {:.6e}, Ixz {:.6e} ({ej:.1e} of the largest)",
+        cm.as_slice(),
+        j[(0, 0)],
+        j[(1, 1)],
+        j[(2, 2)],
+        j[(0, 2)]
+    );
+    assert!(em < 1e-13 && ec < 1e-11 && ej < 1e-13);
 }
 
 #[test]
@@ -79,23 +126,64 @@ fn still_water_equilibrium() {
     let late: Vec<Vec<f64>> = rows.into_iter().filter(|r| r[0] >= 200.0).collect();
     let heave = stats(&column(&h, &late, "PtfmHeave").1)[2];
     let pitch = stats(&column(&h, &late, "PtfmPitch").1)[2];
-    println!("still water: mean heave {heave:.4} m, mean pitch {pitch:.4} deg");
-    // Buoyancy 1025 * 9.80665 * 8029.21 N balances the weight plus the 1.607 MN mooring pull.
-    assert!(heave.abs() < 0.05);
-    // The rotor-nacelle centre of mass lies upwind of the axis (rotor 110 t at -5 m, nacelle
-    // 240 t at +1.9 m): the top leans upwind, a negative pitch.
+    // Reference: the linear static balance from published numbers and MoorPy, not from the
+    // model's load functions. Heave: buoyancy rho g V0 less the weight m g (the bodies' published
+    // masses) plus MoorPy's vertical mooring load at rest (tests/data/moorpy_static.json,
+    // -1,607,184 N), over C33 + MoorPy's K33. Surge and pitch: the weight's moment m g x_G (the
+    // rotor-nacelle centre of mass is upwind) against [K11 K15; K51 K55 + C55 - m g z_G] with
+    // MoorPy's analytic stiffness.
+    let spec = &c.spec;
+    let (rho, g) = (spec.environment.rho_water, spec.environment.gravity);
+    let p = spec.platform.as_ref().unwrap();
+    let mass: f64 = spec.bodies.iter().map(|b| b.mass).sum();
+    let xg = spec.bodies.iter().map(|b| b.mass * b.cm[0]).sum::<f64>() / mass;
+    let zg = spec.bodies.iter().map(|b| b.mass * b.cm[2]).sum::<f64>() / mass;
+    let m: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(data("moorpy_static.json")).unwrap()).unwrap();
+    let k = |i: usize, j: usize| {
+        m["stiffness"]["K_analytic_moorpy_getCoupledStiffnessA"][i][j]
+            .as_f64()
+            .unwrap()
+    };
+    let fz = m["static_undisplaced"]["total_force_on_platform_6dof"][2]
+        .as_f64()
+        .unwrap();
+    let heave_ref = (rho * g * p.displaced_volume - mass * g + fz) / (p.hydrostatic_stiffness[2] + k(2, 2));
+    let (a, b, cc, d) = (
+        k(0, 0),
+        k(0, 4),
+        k(4, 0),
+        k(4, 4) + p.hydrostatic_stiffness[4] - mass * g * zg,
+    );
+    let pitch_ref = (a * mass * g * xg / (a * d - b * cc)).to_degrees();
+    println!(
+        "still water: mean heave {heave:.5} m (static balance {heave_ref:.5} m), mean pitch {pitch:.7} deg (static balance {pitch_ref:.7} deg, {:.2e} relative)",
+        rel(pitch, pitch_ref)
+    );
+    // Measured: heave -0.00165 against +0.00015 m, 1.8 mm apart: the 30-segment lines pull down
+    // 643 N more than MoorPy's catenary (0.04 %, tests/oc3_statics.rs); tolerance 6 mm, 3x.
+    assert!((heave - heave_ref).abs() < 6e-3, "heave {heave} vs {heave_ref}");
+    // Pitch: negative (the top leans upwind); -0.0409722 against -0.0409735 deg (3.1e-5),
+    // tolerance 1e-4 (3x).
     assert!(pitch < 0.0);
+    assert!(rel(pitch, pitch_ref) < 1e-4, "pitch {pitch} vs {pitch_ref}");
 }
 
 #[test]
 fn free_decay_periods_match_oc3() {
-    // method.md section 4 (FAST eigenanalysis, OC3 phase IV): surge 0.008 Hz (125 s), heave
-    // 0.0324 Hz (30.9 s), pitch 0.034 Hz (29.2 s), yaw 0.121 Hz (8.26 s).
+    // Reference: the published full-system natural frequencies (method.md section 4, FAST
+    // eigenanalysis of OC3 phase IV): surge 0.008 Hz (125 s), heave 0.0324 Hz (30.9 s), pitch
+    // 0.034 Hz (29.2 s), yaw 0.121 Hz (8.26 s). FAST models the hydrodynamics by potential flow,
+    // this model by Morison strips, so a difference of about 1 % is the peer's model, not an
+    // error here. Measured: surge 125.68 s (+0.54 %), heave 30.70 s (-0.65 %), pitch 29.63 s
+    // (+1.47 %), yaw 8.28 s (+0.24 %). Tolerances 3x those (heave 2 %, pitch 4.5 %, yaw 0.8 %),
+    // except surge: 0.008 Hz has one significant digit, so the reference itself only says
+    // 0.0075 to 0.0085 Hz, 117.6 to 133.3 s; tolerance 6.3 %, set by that rounding.
     for (dof, col, period, tol) in [
-        ("surge", "PtfmSurge", 125.0, 0.08),
-        ("heave", "PtfmHeave", 30.9, 0.05),
-        ("pitch", "PtfmPitch", 29.2, 0.08),
-        ("yaw", "PtfmYaw", 8.26, 0.10),
+        ("surge", "PtfmSurge", 125.0, 0.063),
+        ("heave", "PtfmHeave", 30.9, 0.02),
+        ("pitch", "PtfmPitch", 29.2, 0.045),
+        ("yaw", "PtfmYaw", 8.26, 0.008),
     ] {
         let c = case(&format!("oc3_decay_{dof}.toml"), &[]);
         let (h, rows) = series(&c);
@@ -104,7 +192,8 @@ fn free_decay_periods_match_oc3() {
         let n = periods.len().min(3);
         let mean = periods[..n].iter().sum::<f64>() / n as f64;
         println!(
-            "{dof}: period {mean:.2} s over {n} cycles (OC3 {period} s), peaks {:?}",
+            "{dof}: period {mean:.3} s over {n} cycles (OC3 {period} s, {:+.2} %), peaks {:?}",
+            100.0 * (mean - period) / period,
             &peaks[..n]
         );
         assert!(n >= 2, "{dof}: too few cycles");
@@ -131,12 +220,13 @@ fn gyroscopic_yaw_from_the_spinning_rotor() {
     let parked = case("oc3_gyro_parked.toml", &[]);
     let (hp, rp) = series(&parked);
     let yaw_parked = amplitude(&hp, &rp, "PtfmYaw", 150.0);
-    println!("parked: yaw amplitude {yaw_parked:.3e} deg");
+    // Round-off: measured exactly 0; the 1e-6 deg stays (a symmetry check, not a tolerance).
     assert!(yaw_parked < 1e-6, "waves along x give no yaw without spin");
     let (surge_p, pitch_p) = (
         amplitude(&hp, &rp, "PtfmSurge", 150.0),
         amplitude(&hp, &rp, "PtfmPitch", 150.0),
     );
+    println!("parked: yaw amplitude {yaw_parked:.3e} deg, surge {surge_p:.4} m, pitch {pitch_p:.4} deg");
     let mut last = 0.0;
     for rpm in [3.0, 6.0, 9.0, 12.0] {
         let c = case("oc3_gyro_idling.toml", &[&format!("rotor.rpm={rpm}")]);
@@ -159,126 +249,190 @@ fn gyroscopic_yaw_from_the_spinning_rotor() {
         let b66 = m.b_damp[(5, 5)];
         let j = m.rotor.as_ref().unwrap().spin_inertia;
         let est = (j * spin * pitch_rate / ((k66 - izz * w * w).powi(2) + (b66 * w).powi(2)).sqrt()).to_degrees();
-        println!("{rpm} rpm: yaw amplitude {yaw:.4} deg, 1-DOF estimate {est:.4} deg; surge {surge:.4} m, pitch {pitch:.4} deg");
-        assert!((yaw - est).abs() < 0.10 * est);
+        println!(
+            "{rpm} rpm: yaw amplitude {yaw:.4} deg, 1-DOF estimate {est:.4} deg ({:+.2} %); surge {surge:.4} m ({:+.2} % from parked), pitch {pitch:.4} deg ({:+.2} %)",
+            100.0 * (yaw - est) / est,
+            100.0 * (surge - surge_p) / surge_p,
+            100.0 * (pitch - pitch_p) / pitch_p
+        );
+        // The estimate leaves out the coupling of yaw to the other motions; measured -0.51 to
+        // -0.52 % at 3 to 12 rpm; tolerance 1.6 % (3x).
+        assert!((yaw - est).abs() < 0.016 * est);
         assert!(yaw > last, "yaw grows with rotor speed");
         last = yaw;
-        // Surge and pitch barely change (the paper's Fig. 19).
-        assert!((surge - surge_p).abs() < 0.05 * surge_p && (pitch - pitch_p).abs() < 0.05 * pitch_p);
+        // Surge and pitch barely change (the paper's Fig. 19): at most -0.19 % and
+        // -0.25 % from parked (at 12 rpm); tolerances 0.6 % and 0.8 % (3x).
+        assert!((surge - surge_p).abs() < 0.006 * surge_p && (pitch - pitch_p).abs() < 0.008 * pitch_p);
     }
 }
 
-/// Mean surge [m] and pitch [deg] over t >= 800 s of a 1500 s run, and the static equilibrium
-/// under the run's mean thrust. (The wind starts at full strength at t = 0 and rings the 125 s
-/// surge mode; by 800 s under 0.1 m of that transient is left.)
-fn mean_and_static(c: &Case) -> (f64, f64, f64, f64) {
+/// Mean surge [m], pitch [deg] and thrust [N] over t >= 800 s of a 1500 s run. (The wind starts
+/// at full strength at t = 0 and rings the 125 s surge mode; by 800 s under 0.1 m of that
+/// transient is left, and its mean over the 700 s window, 5.6 periods, under 0.003 m.)
+fn lc2_means(c: &Case) -> (f64, f64, f64) {
     let (h, rows) = series(c);
     let late: Vec<Vec<f64>> = rows.into_iter().filter(|r| r[0] >= 800.0).collect();
     let mean = |n: &str| stats(&column(&h, &late, n).1)[2];
-    let (surge, pitch, thrust) = (mean("PtfmSurge"), mean("PtfmPitch"), mean("RotThrust"));
-    // Static equilibrium in surge, heave and pitch under that thrust at the hub, along the
-    // shaft: Newton on the body-frame balance of gravity, buoyancy and hydrostatic restoring,
-    // the yaw spring, the thrust, and the mooring (the line statics at that pose).
-    let cp = c.coupled.as_ref().unwrap();
-    let m = &cp.model;
-    let hub = m.rotor.as_ref().unwrap().hub;
-    let residual = |x: [f64; 3]| -> [f64; 3] {
-        let dofs = [x[0], 0.0, x[1], 0.0, x[2].to_degrees(), 0.0];
-        let pose = Pose::from_dofs_deg(dofs);
-        let st = vfmoor::statics::solve(&c.system, &pose, &c.water, &c.statics).unwrap();
-        let t: Matrix3<f64> = t_gb(0.0, x[2], 0.0);
-        let mut moor = Vector6::zeros();
-        for (l, p) in st.lines.iter().zip(&c.system.lines) {
-            let f = Vector3::from(l.fairlead_force);
-            let arm = t.transpose() * Vector3::new(p.fairlead_body.x, p.fairlead_body.y, p.fairlead_body.z);
-            let mm = arm.cross(&f);
-            moor += Vector6::new(f.x, f.y, f.z, mm.x, mm.y, mm.z);
-        }
-        let xv = Vector6::new(x[0], 0.0, x[1], 0.0, x[2], 0.0);
-        let mut tb = nalgebra::Matrix6::zeros();
-        tb.fixed_view_mut::<3, 3>(0, 0).copy_from(&t);
-        tb.fixed_view_mut::<3, 3>(3, 3).copy_from(&t);
-        let fth = Vector3::new(thrust, 0.0, 0.0);
-        let mth = hub.cross(&fth);
-        let mf = t * Vector3::new(moor[0], moor[1], moor[2]);
-        let mmo = t * Vector3::new(moor[3], moor[4], moor[5]);
-        let total = m.gravity_load(&t) + m.buoyancy_load(&t) - tb * (m.c_hs + m.k_extra) * xv
-            + Vector6::new(
-                fth.x + mf.x,
-                mf.y,
-                fth.z + mf.z,
-                mth.x + mmo.x,
-                mth.y + mmo.y,
-                mth.z + mmo.z,
-            );
-        [total[0], total[2], total[4]]
+    (mean("PtfmSurge"), mean("PtfmPitch"), mean("RotThrust"))
+}
+
+/// MoorPy 1.3.0's static equilibrium of the LC2 system (tests/data/moorpy_lc2_equilibrium.json,
+/// written by benches/reference_lc2_moorpy.py): the case's three lines as MoorPy's continuous
+/// catenaries, the bodies' mass and centre of mass, the case's hydrostatics, the yaw spring, and
+/// the thrust along the shaft at the hub.
+fn moorpy_lc2() -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(data("moorpy_lc2_equilibrium.json")).unwrap()).unwrap()
+}
+
+fn num(v: &serde_json::Value) -> f64 {
+    v.as_f64().unwrap()
+}
+
+/// MoorPy's equilibrium (surge [m], pitch [deg]) under a fixed thrust `t` [N] along the shaft:
+/// quadratic through the three nearest points of the 2.5 kN sweep (the curve's own curvature
+/// leaves under 1e-6 m between them).
+fn moorpy_at_thrust(m: &serde_json::Value, t: f64) -> (f64, f64) {
+    let sweep = m["thrust_sweep"].as_array().unwrap();
+    let pts: Vec<[f64; 3]> = sweep
+        .iter()
+        .map(|p| [num(&p["thrust_N"]), num(&p["surge_m"]), num(&p["pitch_deg"])])
+        .collect();
+    assert!(
+        t > pts[0][0] && t < pts[pts.len() - 1][0],
+        "thrust {t} N outside the sweep"
+    );
+    let i = pts.iter().position(|p| p[0] > t).unwrap().clamp(1, pts.len() - 2);
+    let (a, b, c) = (pts[i - 1], pts[i], pts[i + 1]);
+    let lagrange = |k: usize| {
+        a[k] * (t - b[0]) * (t - c[0]) / ((a[0] - b[0]) * (a[0] - c[0]))
+            + b[k] * (t - a[0]) * (t - c[0]) / ((b[0] - a[0]) * (b[0] - c[0]))
+            + c[k] * (t - a[0]) * (t - b[0]) / ((c[0] - a[0]) * (c[0] - b[0]))
     };
-    let mut x = [surge, 0.0, pitch.to_radians()];
-    for _ in 0..20 {
-        let r0 = residual(x);
-        let mut jac = nalgebra::Matrix3::zeros();
-        for k in 0..3 {
-            let mut xp = x;
-            let d = if k == 2 { 1e-4 } else { 1e-2 };
-            xp[k] += d;
-            let r1 = residual(xp);
-            for i in 0..3 {
-                jac[(i, k)] = (r1[i] - r0[i]) / d;
-            }
-        }
-        let dx = jac.lu().solve(&Vector3::from(r0).scale(-1.0)).unwrap();
-        for k in 0..3 {
-            x[k] += dx[k];
-        }
-        if dx.norm() < 1e-7 {
-            break;
-        }
-    }
-    println!("mean surge {surge:.3} m vs static {:.3} m; mean pitch {pitch:.3} deg vs static {:.3} deg (thrust {thrust:.0} N)", x[0], x[2].to_degrees());
-    (surge, pitch, x[0], x[2].to_degrees())
+    (lagrange(1), lagrange(2))
 }
 
 #[test]
 fn lc2_wind_alone_settles_at_the_static_equilibrium() {
-    // LC2's steady 8 m/s wind in still water: mean surge and pitch within 3 % of the static
-    // equilibrium under the same thrust.
+    // LC2's steady 8 m/s wind in still water, against MoorPy's static equilibrium of the same
+    // moored body under the steady 8 m/s thrust (`steady_wind.case_inputs`: thrust
+    // 1/2 rho_a A U_r^2 C_T(U_r), U_r = 8 cos(pitch), computed by the generator from the C_T table,
+    // not by vfmoor). Still water leaves no wave load, so the dynamic mean is the static
+    // equilibrium up to the last of the start-up transient (under 0.003 m in the mean) and the
+    // difference between MoorPy's continuous catenary and the 30-segment line (0.07 % on the offset
+    // curve, tests/oc3_statics.rs).
+    // Measured: surge 13.2560 vs 13.2612 m (-0.039 %), tolerance 0.12 % (3x); thrust 384.020
+    // vs 384.024 kN (-0.0012 %), tolerance 4e-5 (3x); pitch 2.66250 vs 2.66250 deg (2e-6), a
+    // near-cancellation (the line's discretisation is worth the surge's 4e-4 on this
+    // equilibrium), so its tolerance is 1e-4, not 3x of 2e-6.
     let c = case("oc3_lc2.toml", &["simulation.duration=1500", "waves.kind=\"still\""]);
-    let (surge, pitch, s_eq, p_eq) = mean_and_static(&c);
-    assert!((surge - s_eq).abs() < 0.03 * s_eq.abs());
-    assert!((pitch - p_eq).abs() < 0.03 * p_eq.abs());
+    let (surge, pitch, thrust) = lc2_means(&c);
+    let m = moorpy_lc2();
+    let r = &m["steady_wind"]["case_inputs"];
+    let (s_ref, p_ref, t_ref) = (num(&r["surge_m"]), num(&r["pitch_deg"]), num(&r["thrust_N"]));
+    let (es, ep, et) = (rel(surge, s_ref), rel(pitch, p_ref), rel(thrust, t_ref));
+    println!(
+        "LC2 wind alone: surge {surge:.4} vs MoorPy {s_ref:.4} m ({:.4} %), pitch {pitch:.4} vs {p_ref:.4} deg ({:.4} %), thrust {thrust:.1} vs {t_ref:.1} N ({:.4} %)",
+        100.0 * es,
+        100.0 * ep,
+        100.0 * et
+    );
+    assert!(es < 1.2e-3, "surge {surge} vs {s_ref}");
+    assert!(ep < 1e-4, "pitch {pitch} vs {p_ref}");
+    assert!(et < 4e-5, "thrust {thrust} vs {t_ref}");
+    // The hydrostatics computed by hand from the spar geometry (`steady_wind.hand`): the case's
+    // published C33 and C55 are 0.18 % below rho g A_wp and rho g (I_wp + V0 z_B), which moves
+    // MoorPy's equilibrium by +0.13 % in surge and +0.57 % in pitch (the pitch stiffness is the
+    // small difference of the weight's 6.17e9 and the buoyancy's -5.0e9 N m/rad). That reference
+    // difference, not vfmoor's error, sets these tolerances (measured 0.17 % and 0.56 %).
+    let hand = &m["steady_wind"]["hand"];
+    let (s_hand, p_hand) = (num(&hand["surge_m"]), num(&hand["pitch_deg"]));
+    println!(
+        "LC2 wind alone against MoorPy with the hydrostatics by hand: surge {surge:.4} vs {s_hand:.4} m ({:.3} %), pitch {pitch:.4} vs {p_hand:.4} deg ({:.3} %)",
+        100.0 * rel(surge, s_hand),
+        100.0 * rel(pitch, p_hand)
+    );
+    assert!(rel(surge, s_hand) < 3e-3 && rel(pitch, p_hand) < 1e-2);
+    // The hand hydrostatics are the case's inputs to the published precision: V0 from the
+    // geometry within 1e-6 of the case's 8029.21 m3, C33 and C55 within 0.2 %.
+    let hs = &m["hydrostatics_by_hand"];
+    let p = c.spec.platform.as_ref().unwrap();
+    let (v_hand, c33, c55) = (
+        num(&hs["displaced_volume_geometry_m3"]),
+        num(&hs["C33_N_per_m"]),
+        num(&hs["C55_buoyancy_N_m_per_rad"]),
+    );
+    println!(
+        "hand hydrostatics against the case: V0 {:.2e}, C33 {:.3} %, C55 {:.3} %",
+        rel(v_hand, p.displaced_volume),
+        100.0 * rel(c33, p.hydrostatic_stiffness[2]),
+        100.0 * rel(c55, p.hydrostatic_stiffness[4])
+    );
+    assert!(rel(v_hand, p.displaced_volume) < 1e-6);
+    assert!(rel(c33, p.hydrostatic_stiffness[2]) < 2e-3 && rel(c55, p.hydrostatic_stiffness[4]) < 2e-3);
+}
+
+/// LC2 with its wave: the run's means, and MoorPy's equilibrium under the steady thrust and
+/// under the run's own mean thrust. Prints the split of the difference.
+fn lc2_with_the_wave(kin: &str) -> (f64, f64, f64, f64) {
+    let c = case(
+        "oc3_lc2.toml",
+        &[
+            "simulation.duration=1500",
+            &format!("platform.wave_kinematics=\"{kin}\""),
+        ],
+    );
+    let (surge, pitch, thrust) = lc2_means(&c);
+    let m = moorpy_lc2();
+    let steady = &m["steady_wind"]["case_inputs"];
+    let (s_st, p_st, t_st) = (
+        num(&steady["surge_m"]),
+        num(&steady["pitch_deg"]),
+        num(&steady["thrust_N"]),
+    );
+    let (s_eq, p_eq) = moorpy_at_thrust(&m, thrust);
+    println!(
+        "LC2, {kin}: mean surge {surge:.4} m, pitch {pitch:.4} deg, thrust {thrust:.0} N; MoorPy under the steady thrust {t_st:.0} N: {s_st:.4} m, {p_st:.4} deg; under the run's mean thrust: {s_eq:.4} m, {p_eq:.4} deg"
+    );
+    println!(
+        "LC2, {kin}: of the {:+.2} % in surge ({:+.2} % pitch) beyond the steady equilibrium, the mean thrust's {:+.2} % makes {:+.2} % ({:+.2} %) and the wave's mean load {:+.2} % ({:+.2} %)",
+        100.0 * (surge - s_st) / s_st,
+        100.0 * (pitch - p_st) / p_st,
+        100.0 * (thrust - t_st) / t_st,
+        100.0 * (s_eq - s_st) / s_st,
+        100.0 * (p_eq - p_st) / p_st,
+        100.0 * (surge - s_eq) / s_eq,
+        100.0 * (pitch - p_eq) / p_eq
+    );
+    (surge, pitch, s_eq, p_eq)
 }
 
 #[test]
 fn lc2_mean_offset_is_the_static_equilibrium_under_the_mean_thrust() {
-    // The issue: with the LC2 wave, mean surge and pitch within 3 % of the static equilibrium
-    // under the run's mean thrust. The strips see the waves at rest (the default,
-    // `platform.wave_kinematics = "undisplaced"`), so first-order waves give no mean load.
-    let c = case("oc3_lc2.toml", &["simulation.duration=1500"]);
-    let (surge, pitch, s_eq, p_eq) = mean_and_static(&c);
-    println!(
-        "LC2, undisplaced: surge {:+.1} %, pitch {:+.1} %",
-        100.0 * (surge - s_eq) / s_eq,
-        100.0 * (pitch - p_eq) / p_eq
-    );
-    assert!((surge - s_eq).abs() < 0.03 * s_eq.abs());
-    assert!((pitch - p_eq).abs() < 0.03 * p_eq.abs());
+    // With the LC2 wave the dynamic mean differs from MoorPy's equilibrium under the steady 8 m/s
+    // thrust (`steady_wind.case_inputs`) in two ways, which the test separates:
+    // - the mean thrust is higher: the relative wind's mean square is U^2 plus the hub's
+    //   velocity variance (measured 398.8 against 384.0 kN, +3.8 %, worth +3.9 % in surge);
+    // - first-order waves leave a mean load. With the strips' kinematics at rest (the default,
+    //   `platform.wave_kinematics = "undisplaced"`) what remains is the normal projection on the
+    //   tilted axis (pitch times the vertical water velocity and acceleration), a second-order
+    //   drift downwave: +0.232 m (+1.7 %) in surge, +0.5 % in pitch (README, "Wave kinematics at
+    //   the strips").
+    // So the mean is compared with MoorPy under the run's own mean thrust (`thrust_sweep`), and
+    // what is left is that drift. Surge: downwave and within the issue's 3 % (measured +1.7 %; the
+    // drift is a model effect, not an error, so 3x of it would only loosen the issue's bound).
+    // Pitch: measured +0.53 %, tolerance 1.6 % (3x).
+    let (surge, pitch, s_eq, p_eq) = lc2_with_the_wave("undisplaced");
+    assert!(surge > s_eq && surge - s_eq < 0.03 * s_eq, "surge {surge} vs {s_eq}");
+    assert!(rel(pitch, p_eq) < 1.6e-2, "pitch {pitch} vs {p_eq}");
 }
 
 #[test]
 fn lc2_displaced_wave_kinematics_add_a_mean_drift() {
     // Kinematics at the displaced strips keep the displacement times the kinematics' gradient, a
-    // second-order load with a mean (README, "Wave kinematics at the strips"): the surge moves
-    // downwave beyond the issue's 3 %. This is why they are not the default.
-    let c = case(
-        "oc3_lc2.toml",
-        &["simulation.duration=1500", "platform.wave_kinematics=\"displaced\""],
-    );
-    let (surge, pitch, s_eq, p_eq) = mean_and_static(&c);
-    println!(
-        "LC2, displaced: surge {:+.1} %, pitch {:+.1} %",
-        100.0 * (surge - s_eq) / s_eq,
-        100.0 * (pitch - p_eq) / p_eq
-    );
+    // second-order load with a mean (README, "Wave kinematics at the strips"): against MoorPy's
+    // equilibrium under the run's own mean thrust the surge moves downwave beyond the issue's 3 %
+    // (measured +6.2 %, pitch +2.2 %). This is why they are not the default.
+    let (surge, pitch, s_eq, p_eq) = lc2_with_the_wave("displaced");
     assert!(surge - s_eq > 0.03 * s_eq);
     assert!(pitch > p_eq);
 }
@@ -435,8 +589,22 @@ fn lc1_against_the_frequency_domain(kin: &str) {
         pitch_td.to_degrees(),
         pitch_fd.to_degrees()
     );
-    assert!((surge_td - surge_fd).abs() < 0.05 * surge_fd, "{kin}");
-    assert!((pitch_td - pitch_fd).abs() < 0.05 * pitch_fd, "{kin}");
+    // The reference is the linearised model (drag linearised, linear mooring stiffness), whose
+    // own error the time domain sees too. Measured: undisplaced surge +0.92 %, pitch -0.13 %;
+    // displaced surge +1.45 %, pitch -0.14 % (their second-order drift and its interaction).
+    // Tolerances 3x, per kinematics.
+    let (tol_s, tol_p) = if kin == "undisplaced" {
+        (0.03, 0.004)
+    } else {
+        (0.045, 0.005)
+    };
+    println!(
+        "LC1, {kin}: surge {:+.3} %, pitch {:+.3} % from the frequency domain",
+        100.0 * (surge_td - surge_fd) / surge_fd,
+        100.0 * (pitch_td - pitch_fd) / pitch_fd
+    );
+    assert!((surge_td - surge_fd).abs() < tol_s * surge_fd, "{kin}");
+    assert!((pitch_td - pitch_fd).abs() < tol_p * pitch_fd, "{kin}");
 }
 
 #[test]
@@ -445,10 +613,11 @@ fn lc3_coupling_choices_stay_close_to_the_reference_scheme() {
     // line, kinematics where the nodes are: method.md section 3). The shipped case takes
     // dt = 0.05 s with the parabolic fairlead path and the kinematics at the nodes' static
     // positions (README, Speed). The parabola must take out most of the coupling error of the
-    // straight line at 0.05 s (RMS of FairTen1 below half of it; measured 56 N against 260 N),
-    // leave FairTen1 within 1 kN of the reference everywhere (0.1 % of the
-    // tension; measured 234 N), and the static-position kinematics must change the tensions by
-    // under 10 N (measured 2.1 N; README, kinematics at the line nodes).
+    // straight line at 0.05 s (RMS of FairTen1 below half of it, and below 170 N, 3x the
+    // measured 55.8 N against the straight path's 259.6 N), leave FairTen1 within 700 N of the
+    // reference everywhere (3x the measured 234.1 N), and the static-position kinematics must
+    // change the tensions by under 7 N (3x the measured 2.07 N; README, kinematics at the line
+    // nodes).
     let rms_and_max = |a: &[f64], b: &[f64]| {
         let d: Vec<f64> = a.iter().zip(b).map(|(x, y)| (x - y).abs()).collect();
         let rms = (d.iter().map(|x| x * x).sum::<f64>() / d.len() as f64).sqrt();
@@ -477,6 +646,7 @@ fn lc3_coupling_choices_stay_close_to_the_reference_scheme() {
         "FairTen1 against the reference: parabolic RMS {rms_p:.1} N, max {max_p:.1} N; straight RMS {rms_s:.1} N, max {max_s:.1} N; kinematics at rest against where the nodes are: {max_k:.2} N"
     );
     assert!(rms_p < 0.5 * rms_s, "parabolic {rms_p} N against straight {rms_s} N");
-    assert!(max_p < 1000.0, "{max_p} N");
-    assert!(max_k < 10.0, "{max_k} N");
+    assert!(rms_p < 170.0, "{rms_p} N");
+    assert!(max_p < 700.0, "{max_p} N");
+    assert!(max_k < 7.0, "{max_k} N");
 }
