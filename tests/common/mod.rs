@@ -127,3 +127,63 @@ pub fn stats(x: &[f64]) -> [f64; 4] {
         std,
     ]
 }
+
+/// The JONSWAP spectrum in closed form, written here independently of `vfmoor::waves`
+/// (DNV-RP-C205 section 3.5.5): S(w) = alpha g^2 w^-5 exp(-5/4 (w_p / w)^4) gamma^r,
+/// r = exp(-(w - w_p)^2 / (2 sigma^2 w_p^2)), sigma = 0.07 below the peak and 0.09 above it, and
+/// alpha chosen from Hs: the integral over 0 < w < infinity is Hs^2 / 16 (numerically, below).
+pub struct Jonswap {
+    pub alpha_g2: f64,
+    pub wp: f64,
+    pub gamma: f64,
+}
+
+impl Jonswap {
+    pub fn unscaled(w: f64, wp: f64, gamma: f64) -> f64 {
+        let sigma = if w <= wp { 0.07 } else { 0.09 };
+        let r = (-(w - wp).powi(2) / (2.0 * sigma * sigma * wp * wp)).exp();
+        w.powi(-5) * (-1.25 * (wp / w).powi(4)).exp() * gamma.powf(r)
+    }
+
+    pub fn new(hs: f64, tp: f64, gamma: f64) -> Jonswap {
+        let wp = 2.0 * std::f64::consts::PI / tp;
+        // Midpoint rule from 0.05 w_p (where exp(-5/4 (w_p/w)^4) underflows) to 100 w_p, plus the
+        // w^-5 tail beyond it in closed form: m0 to 1e-9.
+        let (lo, hi, n) = (0.05 * wp, 100.0 * wp, 400_000);
+        let dw = (hi - lo) / n as f64;
+        let mut m0: f64 = (0..n)
+            .map(|i| Self::unscaled(lo + (i as f64 + 0.5) * dw, wp, gamma) * dw)
+            .sum();
+        m0 += hi.powi(-4) / 4.0;
+        Jonswap {
+            alpha_g2: hs * hs / 16.0 / m0,
+            wp,
+            gamma,
+        }
+    }
+
+    pub fn s(&self, w: f64) -> f64 {
+        self.alpha_g2 * Self::unscaled(w, self.wp, self.gamma)
+    }
+
+    /// Mean of S over [a, b] (midpoint rule, 200 points).
+    pub fn band_mean(&self, a: f64, b: f64) -> f64 {
+        let n = 200;
+        (0..n)
+            .map(|i| self.s(a + (i as f64 + 0.5) * (b - a) / n as f64))
+            .sum::<f64>()
+            / n as f64
+    }
+
+    /// Spectral moment m_n = integral of w^n S over [a, b] (midpoint rule, 100,000 points).
+    pub fn moment(&self, n: i32, a: f64, b: f64) -> f64 {
+        let k = 100_000;
+        let dw = (b - a) / k as f64;
+        (0..k)
+            .map(|i| {
+                let w = a + (i as f64 + 0.5) * dw;
+                w.powi(n) * self.s(w) * dw
+            })
+            .sum()
+    }
+}
