@@ -1,6 +1,7 @@
 //! Monte Carlo ensembles (`vfmoor ensemble`, `vfmoor merge`): a realization is the same alone or
 //! in an ensemble, shards merge into one run's outputs, a killed run resumes to the same result,
-//! a failed realization is recorded while the others finish, and the seas reproduce their Hs.
+//! a failed realization is recorded while the others finish, and the seas are Gaussian seas of
+//! their spectrum.
 
 mod common;
 
@@ -81,9 +82,13 @@ fn a_realization_in_an_ensemble_equals_the_same_realization_run_alone() {
 
 #[test]
 fn the_gpu_batch_gives_each_realization_its_cpu_statistics() {
-    // One batch of 3 realizations, each with its own sea, on the GPU against the CPU alone:
-    // f64 within 1e-8 of each channel's largest magnitude, f32 within 0.5 % of the static
-    // fairlead tension (911 kN) on the tensions (the tolerances).
+    // One batch of 3 realizations, each with its own sea, on the GPU against the CPU alone (the
+    // reference), on the max, min, mean and std of every channel. f64: measured 5.5e-10 of each
+    // channel's largest magnitude (lavapipe); tolerance 2e-9 (3x). f32, on the tensions:
+    // measured 65.6 N on lavapipe (0.007 % of the 911.5 kN static tension); tolerance 330 N:
+    // 3x lavapipe's plus a margin for other hardware, whose f32 rounding (fused multiply-adds,
+    // division and square-root accuracy) differs from llvmpipe's, so its error is of the same
+    // size but not the same number (remeasure there before tightening).
     let Some(ctx) = gpu() else { return };
     let tmp = tempfile::tempdir().unwrap();
     let sets = short_sets();
@@ -113,13 +118,13 @@ fn the_gpu_batch_gives_each_realization_its_cpu_statistics() {
                         Precision::F64 => {
                             if scale > 0.0 {
                                 worst = worst.max(err / scale);
-                                assert!(err <= 1e-8 * scale, "{} f64: {x} vs {y}", ca.name);
+                                assert!(err <= 2e-9 * scale, "{} f64: {x} vs {y}", ca.name);
                             }
                         }
                         Precision::F32 => {
                             if ca.name.contains("Ten") {
                                 worst = worst.max(err);
-                                assert!(err <= 0.005 * 911.5e3, "{} f32: {x} vs {y}", ca.name);
+                                assert!(err <= 330.0, "{} f32: {x} vs {y}", ca.name);
                             }
                         }
                     }
@@ -272,34 +277,114 @@ fn a_failed_realization_is_recorded_and_the_others_finish() {
 }
 
 #[test]
-fn three_hour_jonswap_realizations_average_the_target_hs() {
-    // The seas of 12 realizations of LC3 (Hs 6 m), 3 hours each after the ramp: the mean of the
-    // per-realization Hs = 4 sqrt(m0) of WaveElev (the ensemble's definition, through its
-    // accumulator) within 1 % of 6 m (the tolerance). Each record's m0 differs from the
-    // spectrum's only by the beating of its 200 components, whose spacing (0.012 rad/s) is
-    // short against 3 hours.
+fn three_hour_jonswap_realizations_are_gaussian_seas_of_the_spectrum() {
+    // The seas of 12 realizations of LC3 (Hs 6 m, Tp 10 s, gamma 3.3, 200 components; the
+    // ensemble's seeds through `Ensemble::member`), 3 hours each after the ramp, sampled every
+    // 0.25 s. Their Hs = 4 sqrt(m0) of WaveElev comes from the ensemble's accumulator; that mean
+    // Hs is the target by construction (the generator scales the components to m0 = Hs^2 / 16),
+    // so the checks are of what the normalisation does not fix:
+    // - the mean zero-upcrossing period against Rice's T_z = 2 pi sqrt(m0 / m2) of the closed-form
+    //   JONSWAP (tests/common, written independently of vfmoor::waves) over the generator's band
+    //   0.3 to 4.0 w_p (README, Waves);
+    // - the fraction of time above Hs / 2 (= 2 standard deviations, with the realization's own
+    //   Hs) against the Gaussian 1 - Phi(2) = 2.275 %;
+    // - the sample kurtosis against that of a sum of sinusoids with random phases,
+    //   3 - 3/2 sum a^4 / (sum a^2)^2 (each realization's own components; 3 for a Gaussian sea).
+    // Tolerances: 4 standard errors of the mean over the 12 realizations, from their own
+    // scatter (the statistics' sampling error; measured below).
     let sets = vec![
         "simulation.duration=10820".to_string(),
         "ensemble.stats_from=20".to_string(),
     ];
     let ens = Ensemble::load(&lc3(), &sets).unwrap();
     let names = vec!["WaveElev".to_string()];
-    let mut hs = vec![];
+    let js = common::Jonswap::new(6.0, 10.0, 3.3);
+    let tz_rice = 2.0
+        * std::f64::consts::PI
+        * (js.moment(0, 0.3 * js.wp, 4.0 * js.wp) / js.moment(2, 0.3 * js.wp, 4.0 * js.wp)).sqrt();
+    let p_gauss = 0.5 * libm_erfc(2.0 / std::f64::consts::SQRT_2);
+    let dt = 0.25;
+    let (mut hs, mut tz, mut above, mut kurt, mut kurt_th) = (vec![], vec![], vec![], vec![], vec![]);
     for i in 0..12 {
         let m = ens.member(i).unwrap();
         let w = &m.coupled.waves;
         let mut acc = Accumulator::new(&names, 20.0, 10800.0, TnCurve::studless_chain(0.0625), 1e4);
-        for k in 0..=(10820 * 2) {
-            let t = k as f64 * 0.5;
-            acc.push(t, &[w.elevation(0.0, 0.0, t)]);
+        let mut eta = vec![];
+        for k in 0..=(10820 * 4) {
+            let t = k as f64 * dt;
+            let e = w.elevation(0.0, 0.0, t);
+            acc.push(t, &[e]);
+            if t > 20.0 {
+                eta.push(e);
+            }
         }
-        hs.push(acc.finish(i, m.seed, vec![], 10820.0, None).hs.unwrap());
+        let h = acc.finish(i, m.seed, vec![], 10820.0, None).hs.unwrap();
+        let n = eta.len() as f64;
+        let mean = eta.iter().sum::<f64>() / n;
+        let ups = eta
+            .windows(2)
+            .filter(|p| p[0] - mean < 0.0 && p[1] - mean >= 0.0)
+            .count();
+        let m2 = eta.iter().map(|e| (e - mean).powi(2)).sum::<f64>() / n;
+        let m4 = eta.iter().map(|e| (e - mean).powi(4)).sum::<f64>() / n;
+        let (s2, s4) = w.components.iter().fold((0.0, 0.0), |(s2, s4), c| {
+            (s2 + c.amplitude.powi(2), s4 + c.amplitude.powi(4))
+        });
+        hs.push(h);
+        tz.push(10800.0 / ups as f64);
+        above.push(eta.iter().filter(|e| **e - mean > h / 2.0).count() as f64 / n);
+        kurt.push(m4 / (m2 * m2));
+        kurt_th.push(3.0 - 1.5 * s4 / (s2 * s2));
     }
-    let mean = hs.iter().sum::<f64>() / hs.len() as f64;
-    println!("per-realization Hs: {hs:.3?}; mean {mean:.4} m");
-    assert!((mean - 6.0).abs() < 0.01 * 6.0, "mean Hs {mean}");
+    let mean_se = |x: &[f64]| {
+        let n = x.len() as f64;
+        let m = x.iter().sum::<f64>() / n;
+        let sd = (x.iter().map(|v| (v - m).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
+        (m, sd / n.sqrt())
+    };
+    let ((tz_m, tz_se), (p_m, p_se), (k_m, k_se)) = (mean_se(&tz), mean_se(&above), mean_se(&kurt));
+    let k_ref = kurt_th.iter().sum::<f64>() / 12.0;
+    println!("per-realization Hs: {hs:.3?}");
+    println!(
+        "zero-upcrossing period {tz_m:.4} s (+- {tz_se:.4}) vs Rice {tz_rice:.4} s: {:+.2} standard errors",
+        (tz_m - tz_rice) / tz_se
+    );
+    println!(
+        "fraction above Hs/2 {:.4} % (+- {:.4}) vs Gaussian {:.4} %: {:+.2} standard errors",
+        100.0 * p_m,
+        100.0 * p_se,
+        100.0 * p_gauss,
+        (p_m - p_gauss) / p_se
+    );
+    println!(
+        "kurtosis {k_m:.4} (+- {k_se:.4}) vs random-phase sinusoids {k_ref:.4}: {:+.2} standard errors",
+        (k_m - k_ref) / k_se
+    );
+    assert!((tz_m - tz_rice).abs() < 4.0 * tz_se, "T_z {tz_m} vs {tz_rice}");
+    assert!((p_m - p_gauss).abs() < 4.0 * p_se, "fraction {p_m} vs {p_gauss}");
+    assert!((k_m - k_ref).abs() < 4.0 * k_se, "kurtosis {k_m} vs {k_ref}");
     // Different realizations are different seas.
     assert!(hs.windows(2).all(|p| p[0] != p[1]));
+}
+
+/// erfc(x) (Numerical Recipes' erfcc, relative error below 1.2e-7).
+fn libm_erfc(x: f64) -> f64 {
+    let z = x.abs();
+    let t = 1.0 / (1.0 + 0.5 * z);
+    let r = t
+        * (-z * z - 1.26551223
+            + t * (1.00002368
+                + t * (0.37409196
+                    + t * (0.09678418
+                        + t * (-0.18628806
+                            + t * (0.27886807
+                                + t * (-1.13520398 + t * (1.48851587 + t * (-0.82215223 + t * 0.17087277)))))))))
+            .exp();
+    if x >= 0.0 {
+        r
+    } else {
+        2.0 - r
+    }
 }
 
 #[test]
