@@ -124,7 +124,8 @@ fn case_b_60_s_matches_the_cpu_path() {
         .unwrap();
         let e = max_rel(&g, &cpu);
         println!("f64: largest relative FairTen difference over 60 s: {e:.3e}");
-        assert!(e < 1e-8);
+        // Reference: the CPU path. Measured 9.0e-11 (lavapipe); tolerance 3e-10 (3x).
+        assert!(e < 3e-10);
     }
     let g = series(
         &case,
@@ -143,7 +144,11 @@ fn case_b_60_s_matches_the_cpu_path() {
         "f32: largest FairTen difference {worst:.1} N = {:.4} % of the static tension",
         100.0 * worst / t_static
     );
-    assert!(worst < 5e-3 * t_static);
+    // f32: measured 66.1 N (0.0073 % of the static tension) on lavapipe; tolerance 350 N: 3x
+    // lavapipe's plus a margin for other hardware, whose f32 rounding (fused multiply-adds,
+    // division and square-root accuracy) differs from llvmpipe's (remeasure there before
+    // tightening).
+    assert!(worst < 350.0, "{worst} N");
     for line in 0..3 {
         let a: Vec<f64> = g.iter().map(|r| r[line]).collect();
         let b: Vec<f64> = cpu.iter().map(|r| r[line]).collect();
@@ -158,7 +163,9 @@ fn case_b_60_s_matches_the_cpu_path() {
                 sb[k],
                 100.0 * e
             );
-            assert!(e < 3e-3);
+            // Measured at most 0.0074 % (line 1's minimum, 4.7 N of 64 kN) on lavapipe; tolerance
+            // 0.04 %: 3x plus the same margin for other f32 hardware.
+            assert!(e < 4e-4);
         }
     }
 }
@@ -182,6 +189,8 @@ fn a_batch_gives_each_realization_its_lone_result() {
         let mine: Vec<Vec<f64>> = batch.iter().map(|row| row[3 * i..3 * i + 3].to_vec()).collect();
         let e = max_rel(&mine, &alone);
         println!("realization {i} (amplitude {} m): batch vs alone {e:.3e}", amp(i));
+        // The same backend alone is the reference: measured 0 (identical); 1e-12 stays as the
+        // round-off level (a batch may reorder work on another device).
         assert!(e <= 1e-12, "{e}");
         let cpu_alone = series(&case, cpu_backend(&case, &st, 1).as_mut(), 10.0, &|_| amp(i)).unwrap();
         let cpu_mine: Vec<Vec<f64>> = cpu_batch.iter().map(|row| row[3 * i..3 * i + 3].to_vec()).collect();
@@ -250,6 +259,7 @@ fn lines_of_different_types_and_lengths_in_one_batch() {
                 l + 1,
                 single.system.lines[0].segments
             );
+            // Measured 0 (identical) against the line alone; 1e-12 stays as the round-off level.
             assert!(e <= 1e-12, "{e}");
         }
     }
@@ -294,7 +304,9 @@ fn both_kernels_and_chunking_agree() {
     let two = series(&case, &mut chunked_backend, 5.0, &amp).unwrap();
     let e = max_rel(&two, &wg);
     println!("two-pass kernel in 3 chunks vs workgroup kernel in 1: {e:.3e}");
-    // Same arithmetic in a different order of dispatch: identical in f64 up to round-off.
+    // Same arithmetic in a different order of dispatch: identical in f64 up to round-off
+    // (measured 0 on lavapipe; 1e-12 stays, round-off that differs between devices). The f32
+    // branch runs only on an adapter without f64 (unmeasured here).
     assert!(e <= if prec == Precision::F64 { 1e-12 } else { 1e-5 }, "{e}");
     // Positions read back land where the CPU puts them.
     let st = initial_statics(&case).unwrap();
@@ -303,7 +315,9 @@ fn both_kernels_and_chunking_agree() {
     let (gp, cp) = (chunked_backend.positions(4).unwrap(), cpu.positions(4).unwrap());
     let worst = gp.iter().zip(&cp).map(|(a, b)| (*a - *b).norm()).fold(0.0, f64::max);
     println!("realization 4 node positions, GPU vs CPU: {worst:.3e} m");
-    assert!(worst < if prec == Precision::F64 { 1e-8 } else { 1e-3 });
+    // f64: measured 1.6e-10 m (lavapipe); tolerance 5e-10 m (3x). f32 (adapters without f64
+    // only; unmeasured here): 1 mm stays.
+    assert!(worst < if prec == Precision::F64 { 5e-10 } else { 1e-3 }, "{worst} m");
 }
 
 #[test]
@@ -335,9 +349,11 @@ fn coupled_lc3_is_the_same_on_the_cpu_and_gpu_mooring_backends() {
     // The coupled OC3 system in the LC3 JONSWAP sea, 40 s, with the mooring on the CPU and on
     // the GPU (wave kinematics at the nodes in shaders/kinematics.wgsl, held over each coupling
     // step as on the CPU), with the kinematics at the nodes' static positions (the default) and
-    // where the nodes are. f64: every sample of platform motion and tension within 1e-8 of the
-    // channel's largest value; f32 (default kinematics): tensions within 0.5 % of the static
-    // tension.
+    // where the nodes are, against the CPU. f64: every sample of platform motion and tension;
+    // measured at most 1.4e-10 of the channel's largest value (heave, 5.0e-12 of 0.036 m, with
+    // the kinematics where the nodes are; tensions 1.4e-11) on lavapipe; tolerance 5e-10 (3x).
+    // f32 (default kinematics), tensions: measured 62.3 N on lavapipe; tolerance 350 N, 3x plus
+    // a margin for other f32 hardware (see case_b_60_s_matches_the_cpu_path).
     let Some(ctx) = gpu() else { return };
     use vfmoor::backend::BackendChoice;
     use vfmoor::drive::{run, RunOptions};
@@ -385,7 +401,7 @@ fn coupled_lc3_is_the_same_on_the_cpu_and_gpu_mooring_backends() {
             for n in channels {
                 let (d, s) = worst(&g, n);
                 println!("LC3 ({kin}) f64 {n}: largest difference {d:.3e} of {s:.3e}");
-                assert!(d <= 1e-8 * s, "{kin} {n}");
+                assert!(d <= 5e-10 * s, "{kin} {n}: {d} of {s}");
             }
         }
         if kin != "undisplaced" {
@@ -399,7 +415,7 @@ fn coupled_lc3_is_the_same_on_the_cpu_and_gpu_mooring_backends() {
                 "LC3 ({kin}) f32 {n}: largest difference {d:.1} N = {:.4} % of the static tension",
                 100.0 * d / t_static
             );
-            assert!(d < 5e-3 * t_static);
+            assert!(d < 350.0, "{n}: {d} N");
         }
     }
 }

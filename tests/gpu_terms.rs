@@ -1,6 +1,13 @@
 //! Each WGSL physics term against its CPU twin on random but physical inputs: slack and taut
-//! elements, nodes above, on and below the seabed, vertical elements. Tolerances (issue 3): f64
-//! within 1e-12 relative, f32 within 1e-5, both relative to the term's scale in the batch.
+//! elements, nodes above, on and below the seabed, vertical elements. The reference is the CPU
+//! twin (f64); differences are relative to the term's scale in the batch.
+//!
+//! Tolerances, per term (issue 3 asked for f64 1e-12 and f32 1e-5; the measurements on lavapipe,
+//! printed, are far below). f64: 3x the measured, but not below 1e-14 (about 50 ulps): under that
+//! the difference is round-off of the device's own sequence of operations, which differs between
+//! devices. f32: 5x the measured on lavapipe (3x plus a margin for other hardware, whose f32
+//! division, square root and fused multiply-adds round differently from llvmpipe's), not below
+//! 5e-7 (8 f32 ulps) and not above the issue's 1e-5 (where 5x would loosen it, it stays).
 
 mod common;
 use common::*;
@@ -53,10 +60,11 @@ fn seabed() -> SeabedParams {
     }
 }
 
-fn tol(p: Precision) -> f64 {
+/// The tolerance of precision `p`: `f64_tol` or `f32_tol`.
+fn tol(p: Precision, f64_tol: f64, f32_tol: f64) -> f64 {
     match p {
-        Precision::F64 => 1e-12,
-        Precision::F32 => 1e-5,
+        Precision::F64 => f64_tol,
+        Precision::F32 => f32_tol,
     }
 }
 
@@ -69,7 +77,7 @@ fn v3(a: [f64; 4]) -> V3 {
 }
 
 /// Largest difference over the batch relative to the largest CPU magnitude (the term's scale).
-fn check(name: &str, p: Precision, cpu: &[V3], gpu: &[V3]) {
+fn check(name: &str, p: Precision, cpu: &[V3], gpu: &[V3], tolerance: f64) {
     let scale = cpu.iter().map(|v| v.norm()).fold(0.0, f64::max);
     let worst = cpu.iter().zip(gpu).map(|(a, b)| (*a - *b).norm()).fold(0.0, f64::max);
     println!(
@@ -77,7 +85,10 @@ fn check(name: &str, p: Precision, cpu: &[V3], gpu: &[V3]) {
         worst,
         worst / scale
     );
-    assert!(worst <= tol(p) * scale, "{name} {p}: {worst} > {} * {scale}", tol(p));
+    assert!(
+        worst <= tolerance * scale,
+        "{name} {p}: {worst} > {tolerance} * {scale}"
+    );
 }
 
 fn precisions(ctx: &vfmoor::gpu::GpuContext) -> Vec<Precision> {
@@ -118,6 +129,7 @@ fn internal_force_matches_cpu() {
     for prec in precisions(&ctx) {
         let out = run_term(&ctx, prec, "test_internal_force", &p, &seabed(), &cases).unwrap();
         let (mut ce, mut ge, mut cs, mut gs) = (vec![], vec![], vec![], vec![]);
+        let mut state_worst: f64 = 0.0;
         for (c, o) in cases.iter().zip(&out) {
             let d = v3(c[0]);
             let l = d.norm();
@@ -130,10 +142,21 @@ fn internal_force_matches_cpu() {
             cs.push(V3::new(s, 0.0, 0.0));
             gs.push(V3::new(o[0][3], 0.0, 0.0));
             // The state: sigma and length.
-            assert!((o[1][1] - length).abs() <= tol(prec) * length);
+            state_worst = state_worst.max((o[1][1] - length).abs() / length);
+            // Measured: f64 0, f32 8.3e-8.
+            assert!((o[1][1] - length).abs() <= tol(prec, 1e-14, 5e-7) * length);
         }
-        check("internal force: unit vector", prec, &ce, &ge);
-        check("internal force: tension + damping", prec, &cs, &gs);
+        println!("internal force {prec}: state length worst {state_worst:.3e} relative");
+        // Measured: unit vector f64 0, f32 1.3e-7; tension + damping f64 0, f32 2.1e-6 (the
+        // issue's 1e-5 stays: 5x would loosen it).
+        check("internal force: unit vector", prec, &ce, &ge, tol(prec, 1e-14, 7e-7));
+        check(
+            "internal force: tension + damping",
+            prec,
+            &cs,
+            &gs,
+            tol(prec, 1e-14, 1e-5),
+        );
     }
 }
 
@@ -169,9 +192,11 @@ fn morison_matches_cpu() {
             gm.push(v3(o[2]));
             gm.push(v3(o[3]));
         }
-        check("morison: drag", prec, &cd, &gd);
-        check("morison: fluid inertia", prec, &ci, &gi);
-        check("morison: added mass", prec, &cm, &gm);
+        // Measured: drag f64 0, f32 1.5e-7; fluid inertia f64 0, f32 1.1e-7; added mass f64
+        // 6.2e-17, f32 8.1e-8.
+        check("morison: drag", prec, &cd, &gd, tol(prec, 1e-14, 8e-7));
+        check("morison: fluid inertia", prec, &ci, &gi, tol(prec, 1e-14, 6e-7));
+        check("morison: added mass", prec, &cm, &gm, tol(prec, 1e-14, 5e-7));
     }
 }
 
@@ -203,22 +228,27 @@ fn seabed_matches_cpu() {
     for prec in precisions(&ctx) {
         let out = run_term(&ctx, prec, "test_seabed", &p, &sb, &cases).unwrap();
         let (mut cf, mut gf, mut ct, mut gt) = (vec![], vec![], vec![], vec![]);
+        let mut tanh_worst: f64 = 0.0;
         for (c, o) in cases.iter().zip(&out) {
             cf.push(seabed_force_gap(c[0][0], v3(c[1]), c[0][1], &sb));
             gf.push(v3(o[0]));
             // tanh: relative to its own value (scale 1 would hide errors near zero).
             let t = c[0][2].tanh();
             let g = o[1][0];
+            tanh_worst = tanh_worst.max((t - g).abs() / t.abs().max(1e-3));
+            // Measured: f64 3.2e-15, f32 1.4e-6 (relative, floor 1e-3).
             assert!(
-                (t - g).abs() <= tol(prec) * t.abs().max(1e-3),
+                (t - g).abs() <= tol(prec, 1e-14, 7e-6) * t.abs().max(1e-3),
                 "tanh({}) = {t} vs {g}",
                 c[0][2]
             );
             ct.push(V3::new(t, 0.0, 0.0));
             gt.push(V3::new(g, 0.0, 0.0));
         }
-        check("seabed: force", prec, &cf, &gf);
-        check("seabed: tanh", prec, &ct, &gt);
+        println!("seabed {prec}: tanh worst {tanh_worst:.3e} relative");
+        // Measured: force f64 5.2e-16, f32 3.6e-7; tanh f64 1.6e-15, f32 8.4e-7.
+        check("seabed: force", prec, &cf, &gf, tol(prec, 1e-14, 2e-6));
+        check("seabed: tanh", prec, &ct, &gt, tol(prec, 1e-14, 5e-6));
     }
 }
 
@@ -260,7 +290,8 @@ fn update_matches_cpu() {
             .map(|(d, f, a, xi)| central_difference_increment(*d, *f, p.node_mass, *a, *xi, 3.3e-3))
             .collect();
         let gpu: Vec<V3> = out.iter().map(|o| v3(o[0])).collect();
-        check("update: increment", prec, &cpu, &gpu);
+        // Measured: f64 0, f32 7.2e-8.
+        check("update: increment", prec, &cpu, &gpu, tol(prec, 1e-14, 5e-7));
     }
 }
 
@@ -303,6 +334,7 @@ fn wave_kinematics_match_cpu() {
         let out = vfmoor::gpu::terms::run_term_with_waves(&ctx, prec, "test_kinematics", &p, &seabed(), &cases, &comps)
             .unwrap();
         let (mut cu, mut gu, mut ca, mut ga) = (vec![], vec![], vec![], vec![]);
+        let (mut trig_worst, mut exp_worst): (f64, f64) = (0.0, 0.0);
         for (c, o) in cases.iter().zip(&out) {
             let (u, a) = waves.orbital(v3(c[0]), t);
             cu.push(u);
@@ -310,7 +342,14 @@ fn wave_kinematics_match_cpu() {
             ca.push(a);
             ga.push(v3(o[1]));
             let x = c[3][0];
-            let tol_trig = if prec == Precision::F64 { 1e-12 } else { 1e-3 };
+            trig_worst = trig_worst.max((o[2][0] - x.sin()).abs()).max((o[2][1] - x.cos()).abs());
+            exp_worst = exp_worst.max(
+                ((o[2][2] - c[3][1].exp()).abs() - if prec == Precision::F64 { 0.0 } else { 1e-37 }).max(0.0)
+                    / c[3][1].exp(),
+            );
+            // Own sin and cos, absolute: measured f64 3.3e-16, f32 2.3e-4 (1e-3 stays: 5x would
+            // loosen it).
+            let tol_trig = if prec == Precision::F64 { 1e-14 } else { 1e-3 };
             assert!(
                 (o[2][0] - x.sin()).abs() < tol_trig && (o[2][1] - x.cos()).abs() < tol_trig,
                 "sin/cos({x})"
@@ -319,13 +358,17 @@ fn wave_kinematics_match_cpu() {
             // f32 flushes below 1e-38; otherwise relative.
             let floor = if prec == Precision::F64 { 0.0 } else { 1e-37 };
             assert!(
-                (o[2][2] - e).abs() <= tol(prec) * e * 10.0 + floor,
+                // Own exp, relative: measured f64 5.0e-16, f32 4.4e-6.
+                (o[2][2] - e).abs() <= tol(prec, 1e-14, 3e-5) * e + floor,
                 "exp({}) = {e} vs {}",
                 c[3][1],
                 o[2][2]
             );
         }
-        check("kinematics: velocity", prec, &cu, &gu);
-        check("kinematics: acceleration", prec, &ca, &ga);
+        println!("kinematics {prec}: sin/cos worst {trig_worst:.3e}, exp worst {exp_worst:.3e} relative");
+        // Sums of 200 components: measured velocity f64 1.5e-13, f32 3.6e-6; acceleration f64
+        // 1.9e-13, f32 8.3e-6 (the issue's 1e-5 stays for f32: 5x would loosen it).
+        check("kinematics: velocity", prec, &cu, &gu, tol(prec, 5e-13, 1e-5));
+        check("kinematics: acceleration", prec, &ca, &ga, tol(prec, 6e-13, 1e-5));
     }
 }
