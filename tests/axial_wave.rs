@@ -1,5 +1,7 @@
 //! A taut line in vacuum without gravity, both ends fixed, started from its first axial mode shape,
-//! oscillates at the discrete chain's first axial frequency within 1 % (issue 2). Closed form for
+//! oscillates at the discrete chain's first axial frequency (issue 2 asked for 1 %; measured
+//! 7.8e-6, the central difference's own period error (w h)^2 / 24 and the interpolated zero
+//! crossings; tolerance 2.4e-5, 3x). Closed form for
 //! N - 1 free equal masses M = m l0 between N equal springs k = EA / l0 with fixed ends:
 //! w_1 = 2 sqrt(k / M) sin(pi / (2 N)).
 
@@ -63,7 +65,10 @@ fn first_axial_mode_frequency() {
     let periods = crossings.len() - 1;
     let t_measured = (crossings[periods] - crossings[0]) / periods as f64;
     let t_exact = 2.0 * std::f64::consts::PI / w1;
-    println!("first axial mode: period {t_measured:.6} s vs closed form {t_exact:.6} s over {periods} periods (h = {h:.3e} s)");
+    println!(
+        "first axial mode: period {t_measured:.8} s vs closed form {t_exact:.8} s ({:.2e} relative) over {periods} periods (h = {h:.3e} s)",
+        rel(t_measured, t_exact)
+    );
     assert!(periods >= 15);
-    assert!(rel(t_measured, t_exact) < 0.01);
+    assert!(rel(t_measured, t_exact) < 2.4e-5);
 }

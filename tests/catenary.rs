@@ -2,9 +2,10 @@
 //! friction), solved here independently of the solver's own catenary: nested bisection on H and on
 //! the suspended length (or the anchor's vertical tension) instead of Newton on (H, V).
 //!
-//! Tolerance 0.2 % on H and V at the fairlead (issue 2). The touchdown falls between nodes on slack
-//! lines, which costs a discretisation error that shrinks with more segments; the measured errors
-//! are printed and quoted in the README.
+//! The reference is exact (bisection to round-off), so the differences are the discretisation of
+//! the line: the touchdown falls between nodes on slack lines, which costs an error that shrinks
+//! with more segments. Issue 2 asked for 0.2 % on H and V at the fairlead; each setup now has its
+//! own tolerances, 3x its measured errors (printed, and quoted in the README).
 
 mod common;
 use common::*;
@@ -70,7 +71,8 @@ struct Setup {
     ea: f64,
 }
 
-fn check(s: &Setup) -> (f64, f64, f64) {
+/// Checks H and V against the reference within `tol_h` and `tol_v` (relative).
+fn check(s: &Setup, tol_h: f64, tol_v: f64) -> (f64, f64, f64) {
     let lt = format!(
         "diameter = 0.09\nmass_per_length = {}\nea = {}\naxial_damping = -0.8",
         s.mass, s.ea
@@ -109,7 +111,7 @@ fn check(s: &Setup) -> (f64, f64, f64) {
         laid
     );
     assert!(
-        eh < 2e-3 && ev < 2e-3,
+        eh < tol_h && ev < tol_v,
         "{}: H off by {:.4} %, V off by {:.4} %",
         s.name,
         100.0 * eh,
@@ -130,11 +132,12 @@ fn oc3_line_matches_the_catenary() {
         mass: 77.7066,
         ea: 384.243e6,
     };
-    let (_, _, laid) = check(&s);
+    // Measured: 30 segments H 0.0468 %, V 0.0400 %; 60 segments H 0.0159 %, V 0.0079 %.
+    let (_, _, laid) = check(&s, 1.4e-3, 1.2e-3);
     assert!(laid > 0.1, "OC3 rests 134.8 m on the seabed");
     // Discretisation error shrinks with more segments.
-    let (eh60, _, _) = check(&Setup { segments: 60, ..s });
-    let (eh30, _, _) = check(&Setup { segments: 30, ..s });
+    let (eh60, _, _) = check(&Setup { segments: 60, ..s }, 4.8e-4, 2.4e-4);
+    let (eh30, _, _) = check(&Setup { segments: 30, ..s }, 1.4e-3, 1.2e-3);
     assert!(eh60 < eh30, "60 segments ({eh60}) should beat 30 ({eh30})");
 }
 
@@ -151,7 +154,8 @@ fn taut_line_never_touches_the_seabed() {
         mass: 50.0,
         ea: 1.0e8,
     };
-    let (_, _, laid) = check(&s);
+    // Measured: H 0.0218 %, V 0.0151 %.
+    let (_, _, laid) = check(&s, 6.6e-4, 4.6e-4);
     assert_eq!(laid, 0.0);
 }
 
@@ -167,6 +171,7 @@ fn shallow_water_line_with_half_on_the_seabed() {
         mass: 77.7066,
         ea: 384.243e6,
     };
-    let (_, _, laid) = check(&s);
+    // Measured: H 0.0709 %, V 0.0356 %. H stays at issue 2's 0.2 % (3x would loosen it).
+    let (_, _, laid) = check(&s, 2e-3, 1.1e-3);
     assert!(laid > 0.35 && laid < 0.65, "laid fraction {laid}");
 }

@@ -1,7 +1,9 @@
 //! Energy: in vacuum with all damping off, a slack line hanging between two fixed ends, pushed
-//! sideways and released, keeps its total energy (kinetic + gravity + elastic) within 0.5 % over
-//! 100 swing periods (issue 2). The 0.5 % is taken of the energy the push put in (total minus the
-//! static equilibrium's), which is far stricter than of the total.
+//! sideways and released, keeps its total energy (kinetic + gravity + elastic) over 100 swing
+//! periods (issue 2 asked for 0.5 %). The deviation is taken of the energy the push put in (total
+//! minus the static equilibrium's), which is far stricter than of the total. Measured 1.19e-7 of
+//! it over 130 swings (the symplectic scheme's bounded energy oscillation with the centred
+//! kinetic energy); tolerance 4e-7 (3x).
 
 mod common;
 use common::*;
@@ -111,5 +113,5 @@ fn hanging_line_conserves_energy_over_100_swings() {
         100.0 * drift / put_in
     );
     assert!(swings >= 100, "only {swings} swing periods");
-    assert!(drift < 0.005 * put_in);
+    assert!(drift < 4e-7 * put_in, "{drift} J of {put_in} J");
 }

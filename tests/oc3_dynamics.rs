@@ -1,8 +1,14 @@
 //! OC3 case (b) against MoorDyn 2.7.2 (tests/data/moordyn_case_b_fairten.csv, from
 //! shared/validation/oc3/moordyn_case_b_T10_A5.csv): all fairleads surge 5 m at 10 s from static
 //! equilibrium, no ramp. Over t >= 50 s, the max, min, mean and std of every line's fairlead
-//! tension within 3 % of MoorDyn's (or 18 kN where 3 % is less), and the RMS of the difference
-//! between the series under 5 % of MoorDyn's std (issue 2).
+//! tension, and the RMS of the difference between the series, against MoorDyn's.
+//!
+//! Both codes discretise the same line the same way (30 segments, MoorDyn's BA, kbot, cbot and
+//! coefficients), so their difference is the two time integrations (MoorDyn's RK2 at 1 ms, this
+//! central difference at 3.333 ms) and MoorDyn's CSV rounding (0.01 N): measured at most 0.44 kN
+//! on a statistic and an RMS of 1.09 kN (0.16 % of MoorDyn's std). The issue's 3 % (or 18 kN) and
+//! 5 % were 40 to 200 times that; the tolerances below are 3x the measured, per line and
+//! statistic.
 
 mod common;
 use common::*;
@@ -45,8 +51,15 @@ fn case_b_matches_moordyn() {
             }
         }
         let (sa, sb) = (stats(&a), stats(&b));
+        // Measured differences [kN], max/min/mean/std: line 1 -0.25/-0.09/-0.16/-0.41; lines 2
+        // and 3 -0.39/+0.44/-0.02/-0.24. Tolerances 3x, rounded up.
+        let tols = if line == 1 {
+            [0.8e3, 0.3e3, 0.5e3, 1.3e3]
+        } else {
+            [1.2e3, 1.4e3, 0.1e3, 0.8e3]
+        };
         for (k, name) in ["max", "min", "mean", "std"].iter().enumerate() {
-            let tol = (0.03 * sb[k].abs()).max(18e3);
+            let tol = tols[k];
             println!(
                 "line {line} {name}: {:.1} kN vs MoorDyn {:.1} kN (diff {:.2} kN, tolerance {:.1} kN)",
                 sa[k] / 1e3,
@@ -62,9 +75,12 @@ fn case_b_matches_moordyn() {
             rms / 1e3,
             100.0 * rms / sb[3]
         );
-        assert!(rms < 0.05 * sb[3]);
+        // Measured 0.159 % (line 1) and 0.088 % (lines 2, 3) of MoorDyn's std; tolerance 3x.
+        let rms_tol = if line == 1 { 0.005 } else { 0.0027 };
+        assert!(rms < rms_tol * sb[3], "line {line}: RMS {rms} N");
     }
-    // The summary's steady statistics are those of the same window.
+    // The summary's steady statistics are those of the same window (a consistency check of the
+    // summary against the CSV it wrote; 1e-6 stays: the CSV rounds the series).
     let s = &rep.summary.steady["FairTen1"];
     let c = oh.iter().position(|h| h == "FairTen1").unwrap();
     let a: Vec<f64> = ours.iter().filter(|r| r[0] >= 50.0 - 1e-9).map(|r| r[c]).collect();

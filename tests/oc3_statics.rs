@@ -1,5 +1,9 @@
 //! OC3-Hywind statics against MoorPy 1.3.0 (tests/data/moorpy_static.json and
-//! moorpy_offset_curve.csv, copied from shared/validation/oc3). Tolerances are issue 2's.
+//! moorpy_offset_curve.csv, copied from the project's validation data). MoorPy's continuous
+//! catenary is exact to round-off (moorpy_static.json checks it against an independent catenary
+//! to 2e-16); the differences are this solver's 30-segment discretisation, with the touchdown
+//! between nodes. Issue 2 asked for 0.3 % to 2 %; the measured errors are 10 to 50 times smaller,
+//! and the tolerances below are 3x them.
 
 mod common;
 use common::*;
@@ -32,21 +36,33 @@ fn undisplaced_state_matches_moorpy() {
             l.laid_length
         );
         assert!(l.converged);
-        // 0.3 % on the fairlead tension; laid length within one segment (30.07 m).
-        assert!(rel(l.fairlead_tension, t_ref) < 3e-3);
-        assert!((l.laid_length - laid_ref).abs() < 902.2 / 30.0);
+        // Tension: measured 0.0444 %, tolerance 0.14 % (3x). Laid length: measured 0.31 m short
+        // (the touchdown interpolated between nodes 30 m apart), tolerance 1 m (3x; issue 2 had
+        // one segment, 30.07 m).
+        assert!(rel(l.fairlead_tension, t_ref) < 1.4e-3);
+        assert!((l.laid_length - laid_ref).abs() < 1.0, "laid {} m", l.laid_length);
         // The line pulls the platform towards its anchor and down.
         let f = r["fairlead_force_on_platform_xyz_N"].as_array().unwrap();
+        let worst_c = (0..3)
+            .map(|k| (l.fairlead_force[k] - f[k].as_f64().unwrap()).abs() / t_ref)
+            .fold(0.0, f64::max);
+        println!(
+            "line {}: force components within {:.4} % of the tension",
+            i + 1,
+            100.0 * worst_c
+        );
+        // Components: measured within 0.038 % of the tension, tolerance 0.12 % (3x).
         for (k, fk) in f.iter().enumerate() {
             let fk = fk.as_f64().unwrap();
             assert!(
-                (l.fairlead_force[k] - fk).abs() < 3e-3 * t_ref,
+                (l.fairlead_force[k] - fk).abs() < 1.2e-3 * t_ref,
                 "component {k}: {} vs {fk}",
                 l.fairlead_force[k]
             );
         }
     }
-    // Total vertical load -1,607,184 N (published -1,607,000 N) within 0.3 %.
+    // Total vertical load -1,607,184 N (published -1,607,000 N): measured 0.0400 %, tolerance
+    // 0.12 % (3x).
     let fz_ref = m["static_undisplaced"]["total_force_on_platform_6dof"][2]
         .as_f64()
         .unwrap();
@@ -55,7 +71,7 @@ fn undisplaced_state_matches_moorpy() {
         st.platform_load[2],
         100.0 * rel(st.platform_load[2], fz_ref)
     );
-    assert!(rel(st.platform_load[2], fz_ref) < 3e-3);
+    assert!(rel(st.platform_load[2], fz_ref) < 1.2e-3);
 }
 
 #[test]
@@ -84,7 +100,9 @@ fn stiffness_by_central_differences_matches_moorpy() {
     };
     let cols: Vec<[f64; 6]> = (0..6).map(column).collect();
     let k = |i: usize, j: usize| cols[j][i];
-    for (i, tol) in [(0, 0.01), (2, 0.01), (3, 0.01), (4, 0.01), (5, 0.01)] {
+    // Measured: K11 0.241 %, K33 0.020 %, K44 0.296 %, K55 0.196 %, K66 0.037 %, K15 0.319 %
+    // (the touchdown's stiffness ripple left by the +-2 m difference); tolerances 3x.
+    for (i, tol) in [(0, 0.0075), (2, 0.0006), (3, 0.009), (4, 0.006), (5, 0.0012)] {
         println!(
             "K{}{}: {:.6e} vs MoorPy {:.6e} ({:.3} %)",
             i + 1,
@@ -101,9 +119,12 @@ fn stiffness_by_central_differences_matches_moorpy() {
         kref(0, 4),
         100.0 * rel(k(0, 4), kref(0, 4))
     );
-    assert!(rel(k(0, 4), kref(0, 4)) < 0.02);
-    // Symmetry of the OC3 pattern: K22 = K11.
-    assert!(rel(k(1, 1), k(0, 0)) < 0.01);
+    assert!(rel(k(0, 4), kref(0, 4)) < 0.01);
+    // Symmetry of the OC3 pattern: K22 = K11 (MoorPy's analytic K22 equals its K11 to 3e-8).
+    // Measured 1.75e-4 (line 1 along x against lines 2 and 3 at 120 deg: the discrete
+    // touchdown sits differently on them); tolerance 6e-4 (3x).
+    println!("K22 {:.6e} vs K11 ({:.2e} relative)", k(1, 1), rel(k(1, 1), k(0, 0)));
+    assert!(rel(k(1, 1), k(0, 0)) < 6e-4);
 }
 
 #[test]
@@ -129,9 +150,10 @@ fn offset_curve_matches_moorpy() {
         for (li, &c) in c_t.iter().enumerate() {
             let e = rel(st.lines[li].fairlead_tension, v[c]);
             worst = worst.max(e);
-            // 0.5 % on every line's fairlead tension.
+            // Every line's fairlead tension: measured worst 0.0739 %, tolerance 0.22 % (3x; issue
+            // 2 had 0.5 %).
             assert!(
-                e < 5e-3,
+                e < 2.2e-3,
                 "surge {surge} m, line {}: {:.1} vs {:.1} N",
                 li + 1,
                 st.lines[li].fairlead_tension,

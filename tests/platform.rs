@@ -54,7 +54,10 @@ fn precomputed_strip_waves_match_the_exact_sum() {
         err[0] / scale[0],
         err[1] / scale[1]
     );
-    assert!(err[0] < 1e-12 * scale[0] && err[1] < 1e-12 * scale[1]);
+    // Reference: the exact sum at the same points. Measured 1.5e-16 (force) and 1.2e-16 (moment)
+    // of the largest; tolerance 1e-14, the round-off level (the two sum the same terms in another
+    // order; under about 50 ulps it depends on the machine's libm), not 3x.
+    assert!(err[0] < 1e-14 * scale[0] && err[1] < 1e-14 * scale[1]);
 }
 
 #[test]
@@ -73,13 +76,24 @@ fn displaced_kinematics_follow_the_strips_undisplaced_stay_at_rest() {
     };
     for time in [33.0, 47.5, 61.2] {
         let rest = load(&und, 0.0, time);
+        println!(
+            "t = {time}: displaced at rest {:.1e}, one wavelength on {:.1e}, half a wavelength {:.1e}, 7.3 m on {:.2e} (relative)",
+            (load(&disp, 0.0, time) - rest).norm() / rest.norm(),
+            (load(&disp, lambda, time) - rest).norm() / rest.norm(),
+            (load(&disp, lambda / 2.0, time) + rest).norm() / rest.norm(),
+            (load(&disp, 7.3, time) - rest).norm() / rest.norm()
+        );
         assert!(rest.norm() > 1e5, "{rest}");
-        // The same points; the cached sum rounds the accelerations differently.
-        assert!((load(&disp, 0.0, time) - rest).norm() < 1e-12 * rest.norm());
+        // The same points; the cached sum rounds the accelerations differently: measured at most
+        // 7.2e-18, tolerance 1e-14 (round-off level, as above).
+        assert!((load(&disp, 0.0, time) - rest).norm() < 1e-14 * rest.norm());
         assert_eq!(load(&und, lambda / 2.0, time), rest);
         assert_eq!(load(&und, 7.3, time), rest);
-        assert!((load(&disp, lambda, time) - rest).norm() < 1e-9 * rest.norm());
-        assert!((load(&disp, lambda / 2.0, time) + rest).norm() < 1e-9 * rest.norm());
-        assert!((load(&disp, 7.3, time) - rest).norm() > 1e-2 * rest.norm());
+        // One and half a wavelength on: exact but for the phase k lambda's round-off; measured at
+        // most 3.8e-15, tolerance 1e-13 (round-off of a phase of 2 pi, machine-dependent libm).
+        assert!((load(&disp, lambda, time) - rest).norm() < 1e-13 * rest.norm());
+        assert!((load(&disp, lambda / 2.0, time) + rest).norm() < 1e-13 * rest.norm());
+        // 7.3 m on is another load: measured at least 4.4e-2 of it apart; the bound is a third.
+        assert!((load(&disp, 7.3, time) - rest).norm() > 1.4e-2 * rest.norm());
     }
 }
