@@ -23,12 +23,56 @@ fn check_prints_the_stable_step_and_its_limiting_term() {
     let (ok, out, err) = vfmoor(&["check", "cases/oc3_mooring.toml"]);
     assert!(ok, "{err}");
     println!("{out}");
-    // method.md section 1: OC3 bound 6.1 ms from seabed contact; auto takes 3 substeps of 3.333 ms.
-    assert!(out.contains("seabed contact 6.056 ms"), "{out}");
-    assert!(out.contains("698.095 N/m"), "{out}");
+    // The structure of what `check` prints, not its numbers: the bounds themselves are checked
+    // against the method note (src/line/stability.rs) and shown sharp by running the scheme at
+    // and around them (tests/stability.rs). Each line prints its three bounds, the smallest, and
+    // the term that sets it; for OC3 that is the seabed contact.
+    let number_before = |text: &str, unit: &str| -> f64 {
+        let head = &text[..text.find(unit).unwrap_or_else(|| panic!("no `{unit}` in {text}"))];
+        head.trim_end()
+            .rsplit(' ')
+            .next()
+            .unwrap()
+            .parse()
+            .unwrap_or_else(|e| panic!("{head}: {e}"))
+    };
+    let bounds: Vec<&str> = out
+        .lines()
+        .filter(|l| l.trim_start().starts_with("stable step:"))
+        .collect();
+    assert_eq!(bounds.len(), 3, "one stable-step line per line: {out}");
+    for l in &bounds {
+        let terms: Vec<f64> = ["axial wave ", "with axial damping ", "seabed contact "]
+            .iter()
+            .map(|t| {
+                number_before(
+                    &l[l.find(t).unwrap_or_else(|| panic!("no `{t}` in {l}")) + t.len()..],
+                    "ms",
+                )
+            })
+            .collect();
+        let chosen = number_before(&l[l.find("->").unwrap() + 2..], "ms");
+        let smallest = terms.iter().cloned().fold(f64::INFINITY, f64::min);
+        assert_eq!(chosen, smallest, "the limit is the smallest bound: {l}");
+        assert_eq!(chosen, terms[2], "{l}");
+        assert!(
+            l.ends_with("(seabed contact stiffness and damping (kbot, cbot))"),
+            "{l}"
+        );
+    }
+    // The wet weight against the published 698.094 N/m (method.md section 1; MoorPy 698.0945),
+    // printed to 3 decimals: the published number's own precision.
+    let w = number_before(&out[..out.find("N/m").unwrap() + 3], "N/m");
+    assert!((w - 698.094).abs() < 1.5e-3, "{w}");
+    // The mooring step divides the 10 ms coupling step into whole substeps, below the limit by
+    // the `auto` fraction (0.8).
+    let h = number_before(&out[out.find("mooring step").unwrap()..], "ms");
+    let k = number_before(&out[out.find("mooring step").unwrap()..], "substep(s)");
+    let limit = number_before(&bounds[0][bounds[0].find("->").unwrap() + 2..], "ms");
+    println!("mooring step {h} ms x {k} substeps, limit {limit} ms");
     assert!(
-        out.contains("mooring step 3.3333 ms") && out.contains("3 substep(s)"),
-        "{out}"
+        (h * k - 10.0).abs() < 1e-3 && h <= 0.8 * limit,
+        "{h} x {k} against {limit}"
     );
     assert!(out.contains("93 nodes"), "{out}");
 }
@@ -48,9 +92,17 @@ fn statics_json_has_the_documented_keys_and_takes_negative_offsets() {
             .map(|x| x.as_f64().unwrap())
             .collect();
         let t = l["fairlead_tension"].as_f64().unwrap();
-        assert!((f.iter().map(|x| x * x).sum::<f64>().sqrt() - t).abs() < 1e-6 * t);
-        assert!((l["horizontal"].as_f64().unwrap() - f[0].hypot(f[1])).abs() < 1e-6 * t);
-        assert!((l["vertical"].as_f64().unwrap() - f[2].abs()).abs() < 1e-6 * t);
+        println!(
+            "|F| {:.1e}, H {:.1e}, V {:.1e} relative to the printed tension",
+            (f.iter().map(|x| x * x).sum::<f64>().sqrt() - t).abs() / t,
+            (l["horizontal"].as_f64().unwrap() - f[0].hypot(f[1])).abs() / t,
+            (l["vertical"].as_f64().unwrap() - f[2].abs()).abs() / t
+        );
+        // Consistency of the printed fields (serde writes f64 exactly): measured 0; 1e-12 is
+        // round-off of recomputing them.
+        assert!((f.iter().map(|x| x * x).sum::<f64>().sqrt() - t).abs() < 1e-12 * t);
+        assert!((l["horizontal"].as_f64().unwrap() - f[0].hypot(f[1])).abs() < 1e-12 * t);
+        assert!((l["vertical"].as_f64().unwrap() - f[2].abs()).abs() < 1e-12 * t);
         for k in ["anchor_tension", "laid_length"] {
             assert!(l[k].as_f64().unwrap() >= 0.0);
         }
@@ -100,7 +152,13 @@ fn run_writes_streamed_csv_and_summary_with_overrides() {
     // PtfmSurge follows the override: 2 sin(2 pi t / 10).
     let surge = header.split(',').position(|h| h == "PtfmSurge").unwrap();
     let r = &rows[25];
-    assert!((r[surge] - 2.0 * (2.0 * std::f64::consts::PI * r[0] / 10.0).sin()).abs() < 1e-9);
+    println!(
+        "PtfmSurge at t = {}: {:.1e} m from 2 sin(2 pi t / 10)",
+        r[0],
+        (r[surge] - 2.0 * (2.0 * std::f64::consts::PI * r[0] / 10.0).sin()).abs()
+    );
+    // The CSV writes f64 exactly: measured 0; 1e-12 m is round-off of recomputing the sine.
+    assert!((r[surge] - 2.0 * (2.0 * std::f64::consts::PI * r[0] / 10.0).sin()).abs() < 1e-12);
     let s: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
     for k in ["min", "max", "mean", "std"] {
@@ -184,7 +242,10 @@ fn non_finite_run_names_line_node_and_time_and_keeps_the_output() {
 #[test]
 fn motion_table_reproduces_the_sinusoid() {
     // A table sampled every 0.01 s from the case (b) sinusoid, relative to the case file, gives
-    // the same tensions to within the interpolation error (0.1 % of the static tension).
+    // the same tensions. The table's samples fall on the coupling steps (dt = 0.01 s), where the
+    // line backend takes the fairlead positions, so the interpolation error vanishes and what is
+    // left is round-off of the tabulated times: measured 0 N; tolerance 1e-3 N (round-off of a
+    // 1 MN tension is 1e-9 N per operation; issue 2 had 0.1 % of the static tension, 911 N).
     let dir = tempfile::tempdir().unwrap();
     let mut table = String::from("time,surge,sway,heave,roll,pitch,yaw\n");
     for i in 0..=2000 {
@@ -220,8 +281,8 @@ fn motion_table_reproduces_the_sinusoid() {
         let fb: f64 = lb.split(',').nth(1).unwrap().parse().unwrap();
         worst = worst.max((fa - fb).abs());
     }
-    println!("table vs sinusoid: largest FairTen1 difference {worst:.1} N");
-    assert!(worst < 1e-3 * 911e3);
+    println!("table vs sinusoid: largest FairTen1 difference {worst:.3e} N");
+    assert!(worst < 1e-3, "{worst} N");
 }
 
 #[test]
