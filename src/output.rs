@@ -163,8 +163,14 @@ mod tests {
         let s = r.finish().unwrap();
         let mean = xs.iter().sum::<f64>() / xs.len() as f64;
         let var = xs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / xs.len() as f64;
-        assert!((s.mean - mean).abs() < 1e-9 * mean);
-        assert!((s.std - var.sqrt()).abs() < 1e-9 * var.sqrt());
+        println!(
+            "streaming mean {:.1e}, std {:.1e} relative from two passes",
+            (s.mean - mean).abs() / mean,
+            (s.std - var.sqrt()).abs() / var.sqrt()
+        );
+        // Round-off: measured 0 and 1.5e-15; tolerance 1e-12.
+        assert!((s.mean - mean).abs() < 1e-12 * mean);
+        assert!((s.std - var.sqrt()).abs() < 1e-12 * var.sqrt());
         assert_eq!(s.max, xs.iter().cloned().fold(f64::MIN, f64::max));
     }
 }

@@ -292,8 +292,14 @@ mod tests {
         let s = |range: f64| range / (2.0 * std::f64::consts::PI * 0.0625f64.powi(2) / 4.0) / 1e6;
         let closed = (359.5 * s(0.6e6).powi(3) + 2.0 * 0.5 * s(0.3e6).powi(3)) / 6.0e10;
         let f = &r.fatigue[0];
-        assert!((f.damage - closed).abs() < 1e-9 * closed, "{} vs {closed}", f.damage);
-        assert!((f.damage_per_hour - closed).abs() < 1e-9 * closed);
+        println!(
+            "damage {:.9e} vs Miner closed form {closed:.9e} ({:.1e} relative)",
+            f.damage,
+            (f.damage - closed).abs() / closed
+        );
+        // Round-off: measured 2.5e-15; tolerance 1e-12.
+        assert!((f.damage - closed).abs() < 1e-12 * closed, "{} vs {closed}", f.damage);
+        assert!((f.damage_per_hour - closed).abs() < 1e-12 * closed);
         assert_eq!(f.cycles, 360.5);
         // The 600 kN ranges in bin 59 (590..600 kN) or 60, the 300 kN ones in 29 or 30.
         assert!((f.histogram[59..].iter().sum::<f64>() - 359.5).abs() < 1e-12);

@@ -439,6 +439,12 @@ mod tests {
             hits += (lo <= truth && truth <= hi) as usize;
         }
         let rate = hits as f64 / 400.0;
+        println!(
+            "coverage of the ML 95 % interval over 400 trials: {:.2} %",
+            100.0 * rate
+        );
+        // Statistical: measured 92.75 % (-2.1 binomial standard deviations); the tolerance is
+        // the binomial scatter's, not 3x a measurement.
         assert!((rate - 0.95).abs() < 0.033, "coverage {rate}");
     }
 }

@@ -189,11 +189,23 @@ mod tests {
 
     #[test]
     fn oc3_line_matches_moorpy() {
-        // moorpy_static.json, line 1: H = 736938.85 N, V = 535727.85 N, seabed 134.786 m.
+        // moorpy_static.json, line 1: H = 736938.8513934169 N, V = 535727.8495310353 N, seabed
+        // 134.7855293206834 m (MoorPy's catenary, itself checked against an independent one to
+        // 2e-16). Measured 2.9e-9 N, 8.1e-10 N and 1.4e-12 m (Newton's stopping point);
+        // tolerances 1e-8 N and 5e-12 m (3x). The old 0.1 N came from the rounded reference.
         let c = Catenary::solve(853.87 - 5.2, 250.0, 902.2, 698.094536915375, EA, true).unwrap();
-        assert!((c.h - 736_938.85).abs() < 0.1, "H = {}", c.h);
-        assert!((c.v - 535_727.85).abs() < 0.1, "V = {}", c.v);
-        assert!((c.laid_length - 134.7855).abs() < 1e-3);
+        println!(
+            "H {:.7} (MoorPy 736938.8513934169), V {:.7} (535727.8495310353), laid {:.10} (134.7855293206834): {:.1e}, {:.1e} N, {:.1e} m",
+            c.h,
+            c.v,
+            c.laid_length,
+            (c.h - 736_938.851_393_416_9).abs(),
+            (c.v - 535_727.849_531_035_3).abs(),
+            (c.laid_length - 134.785_529_320_683_4).abs()
+        );
+        assert!((c.h - 736_938.851_393_416_9).abs() < 1e-8, "H = {}", c.h);
+        assert!((c.v - 535_727.849_531_035_3).abs() < 1e-8, "V = {}", c.v);
+        assert!((c.laid_length - 134.785_529_320_683_4).abs() < 5e-12);
     }
 
     #[test]
@@ -205,7 +217,13 @@ mod tests {
         ] {
             let c = Catenary::solve(x, z, l, W, EA, contact).unwrap();
             let (xe, ze) = c.point(l);
-            assert!((xe - x).abs() < 1e-6 && (ze - z).abs() < 1e-6, "{xe} {ze} vs {x} {z}");
+            println!(
+                "span {x} x {z}: end point off by {:.1e}, {:.1e} m",
+                (xe - x).abs(),
+                (ze - z).abs()
+            );
+            // Measured at most 3.4e-12 m; tolerance 1e-11 m (3x).
+            assert!((xe - x).abs() < 1e-11 && (ze - z).abs() < 1e-11, "{xe} {ze} vs {x} {z}");
             assert_eq!(c.point(0.0), (0.0, 0.0));
         }
     }

@@ -134,11 +134,18 @@ mod tests {
             .map(|i| l0 * (1.002 + 1e-3 * ((i as f64) * 0.37).sin() + 2e-4 * ((i as f64) * 1.9).cos()))
             .collect();
         let t = incremental(&history, l0, StrainMeasure::Engineering);
+        let worst = history
+            .iter()
+            .zip(&t)
+            .map(|(l, ti)| (ti - tension_total(*l, l0, EA)).abs() / tension_total(*l, l0, EA).abs().max(1.0))
+            .fold(0.0, f64::max);
+        println!("incremental against total over 20,000 path units: worst {worst:.2e} relative");
         for (l, t_inc) in history.iter().zip(&t) {
             let t_tot = tension_total(*l, l0, EA);
-            // Round-off only: 1e-9 relative of a ~1 MN tension.
+            // Round-off only, accumulated over 20,000 increments: measured 2.6e-14; tolerance
+            // 1e-13 (3x, rounded up).
             assert!(
-                (t_inc - t_tot).abs() <= 1e-9 * t_tot.abs().max(1.0),
+                (t_inc - t_tot).abs() <= 1e-13 * t_tot.abs().max(1.0),
                 "{t_inc} vs {t_tot}"
             );
         }
@@ -157,12 +164,20 @@ mod tests {
             history.push(l0 * (0.96 + 0.0006 * i as f64)); // back up to +2 %
         }
         let t = incremental(&history, l0, StrainMeasure::Engineering);
+        let worst = history
+            .iter()
+            .zip(&t)
+            .filter(|(l, _)| **l > l0)
+            .map(|(l, ti)| (ti - tension_total(*l, l0, EA)).abs() / tension_total(*l, l0, EA))
+            .fold(0.0, f64::max);
+        println!("after re-tensioning: worst {worst:.2e} relative");
         for (l, t_inc) in history.iter().zip(&t) {
             if *l <= l0 {
                 assert_eq!(*t_inc, 0.0);
             } else {
                 let t_tot = tension_total(*l, l0, EA);
-                assert!((t_inc - t_tot).abs() <= 1e-9 * t_tot, "{t_inc} vs {t_tot} at l={l}");
+                // Measured 3.2e-15; tolerance 1e-14 (3x).
+                assert!((t_inc - t_tot).abs() <= 1e-14 * t_tot, "{t_inc} vs {t_tot} at l={l}");
             }
         }
     }
@@ -175,10 +190,19 @@ mod tests {
         let t = incremental(&history, l0, StrainMeasure::Logarithmic);
         let last = *t.last().unwrap();
         let expected = EA * (1.1f64).ln();
-        assert!((last - expected).abs() < 1e-5 * expected, "{last} vs {expected}");
-        // method.md: log strain is 4.7 % below the linear law at 10 % strain.
         let linear = tension_total(11.0, l0, EA);
-        assert!(((linear - last) / linear - 0.0469).abs() < 1e-3);
+        println!(
+            "log strain: {last:.6e} vs EA ln 1.1 {expected:.6e} ({:.2e} relative); below the linear law by {:.6} (method.md: 4.7 %, the test's 0.0469)",
+            (last - expected).abs() / expected,
+            (linear - last) / linear
+        );
+        // The sum's O(dl^2) error: measured 4.8e-6; 1e-5 stays (3x would loosen it).
+        assert!((last - expected).abs() < 1e-5 * expected, "{last} vs {expected}");
+        // method.md: log strain is 4.7 % below the linear law at 10 % strain; exactly
+        // 1 - ln(1.1) / 0.1 = 0.046898. Measured 0.046894; the test's 0.0469 is rounded to
+        // +-5e-5, so the tolerance is 1e-4, set by that rounding (3x of the measured 6e-6
+        // would be below it).
+        assert!(((linear - last) / linear - 0.0469).abs() < 1e-4);
     }
 
     #[test]
@@ -186,7 +210,13 @@ mod tests {
         // method.md section 1: -0.8 for the OC3 line at 30 segments gives 4.157e6 N s
         // (moordyn_case_b_summary.json: 4157224.62 N s).
         let ba = resolve_axial_damping(-0.8, 902.2 / 30.0, EA, 77.7066);
-        assert!((ba - 4_157_224.62).abs() < 1.0, "{ba}");
+        println!(
+            "BA {ba:.4} N s vs MoorDyn's 4157224.62 ({:.2e})",
+            (ba - 4_157_224.62).abs()
+        );
+        // MoorDyn's value is printed to 0.01 N s: measured 1.9e-3 from it; tolerance 0.01 N s,
+        // set by that rounding.
+        assert!((ba - 4_157_224.62).abs() < 0.01, "{ba}");
         assert_eq!(resolve_axial_damping(1.5e6, 30.0, EA, 77.7066), 1.5e6);
     }
 
@@ -195,7 +225,9 @@ mod tests {
         let e = V3::new(0.0, 0.6, 0.8);
         // End b moves away from a along e at 0.5 m/s: strain rate 0.5 / l0.
         let f = axial_damping(2.0e6, e, V3::ZERO, e * 0.5, 1.0 / 25.0);
-        assert!((f - 2.0e6 * 0.5 / 25.0).abs() < 1e-9);
+        println!("axial damping {:.1e} N from BA v / l0", (f - 2.0e6 * 0.5 / 25.0).abs());
+        // Measured 0; 1e-10 N (on 4e4 N) is round-off.
+        assert!((f - 2.0e6 * 0.5 / 25.0).abs() < 1e-10);
         // Motion normal to the element does not strain it.
         let n = V3::new(1.0, 0.0, 0.0);
         assert_eq!(axial_damping(2.0e6, e, V3::ZERO, n, 1.0 / 25.0), 0.0);

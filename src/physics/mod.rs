@@ -26,13 +26,23 @@ mod tests {
         // method.md sections 1 and 4: 698.094 N/m published (6 significant digits); MoorPy
         // computes 698.094536915375 from the same inputs (moorpy_static.json).
         let w = wet_weight_per_length(77.7066, 0.09, 1025.0, 9.80665);
-        assert!((w - 698.094536915375).abs() < 1e-9, "w = {w}");
+        println!(
+            "wet weight {w:.12} N/m: {:.1e} from MoorPy's, {:.1e} from the published",
+            (w - 698.094536915375).abs(),
+            (w - 698.094).abs()
+        );
+        // MoorPy's number: measured 0; 1e-12 (15 ulps) is round-off, not 3x of 0. The published
+        // number is 698.094536... cut to 698.094 (measured 5.4e-4 from it): 1e-3 is set by its
+        // digits.
+        assert!((w - 698.094536915375).abs() < 1e-12, "w = {w}");
         assert!((w - 698.094).abs() < 1e-3, "w = {w}");
     }
 
     #[test]
     fn wet_weight_in_vacuum_is_dry_weight() {
         let w = wet_weight_per_length(10.0, 0.1, 0.0, 9.81);
+        println!("dry weight {w} N/m: {:.1e} from 98.1", (w - 98.1).abs());
+        // Round-off (measured 1.4e-14); 1e-12 stays.
         assert!((w - 98.1).abs() < 1e-12);
     }
 }

@@ -83,7 +83,9 @@ mod tests {
         let c = oc3();
         let f = drag_share(V3::new(0.0, 0.0, 1.0), V3::new(1.0, 0.0, 0.0), &c);
         let expected = 0.25 * 1025.0 * 1.6 * 0.09 * 30.0;
-        assert!((f.z - expected).abs() < 1e-9 && f.x == 0.0 && f.y == 0.0, "{f:?}");
+        println!("normal drag {:.1e} N from the closed form", (f.z - expected).abs());
+        // Measured 0; 1e-12 N (on 277 N) is round-off.
+        assert!((f.z - expected).abs() < 1e-12 && f.x == 0.0 && f.y == 0.0, "{f:?}");
     }
 
     #[test]
@@ -92,7 +94,9 @@ mod tests {
         let e = V3::new(0.0, 0.6, 0.8);
         let f = drag_share(e * -2.0, e, &c);
         let expected = -0.25 * 1025.0 * 0.1 * std::f64::consts::PI * 0.09 * 30.0 * 4.0;
-        assert!((f - e * expected).norm() < 1e-9 * expected.abs(), "{f:?}");
+        println!("axial drag {:.1e} relative", (f - e * expected).norm() / expected.abs());
+        // Measured 0; 1e-12 is round-off.
+        assert!((f - e * expected).norm() < 1e-12 * expected.abs(), "{f:?}");
     }
 
     #[test]
@@ -101,6 +105,7 @@ mod tests {
         let c = oc3();
         let f = drag_share(V3::new(0.3, -0.4, 0.0), V3::new(0.0, 0.0, 1.0), &c);
         let expected = V3::new(0.3, -0.4, 0.0) * (c.drag_normal * 0.5);
+        println!("vertical element drag {:.1e} N", (f - expected).norm());
         assert!((f - expected).norm() < 1e-12);
     }
 
@@ -112,6 +117,11 @@ mod tests {
         let f1 = drag_share(v, e, &c);
         let f2 = drag_share(v * 2.0, e, &c);
         let fm = drag_share(-v, e, &c);
+        println!(
+            "quadratic {:.1e}, odd {:.1e} relative",
+            (f2 - f1 * 4.0).norm() / f2.norm(),
+            (fm + f1).norm() / f1.norm()
+        );
         assert!((f2 - f1 * 4.0).norm() < 1e-12 * f2.norm());
         assert!((fm + f1).norm() < 1e-12 * f1.norm());
     }
@@ -123,6 +133,11 @@ mod tests {
         let m = add_added_mass_share(Sym3::default(), e, &c);
         // Along e: Ca_t share; normal to e: Ca_n share.
         let along = m.mul_vec(e);
+        println!(
+            "added mass along e {:.1e}, normal {:.1e} kg",
+            (along - e * c.added_tangential).norm(),
+            (m.mul_vec(V3::new(1.0, 0.0, 0.0)) - V3::new(1.0, 0.0, 0.0) * c.added_normal).norm()
+        );
         assert!((along - e * c.added_tangential).norm() < 1e-12);
         let n = V3::new(1.0, 0.0, 0.0);
         assert!((m.mul_vec(n) - n * c.added_normal).norm() < 1e-12);
@@ -134,6 +149,11 @@ mod tests {
         let e = V3::new(1.0, 0.0, 0.0);
         let a = V3::new(0.5, 0.0, 2.0);
         let f = fluid_inertia_share(a, e, &c);
+        println!(
+            "fluid inertia x {:.1e}, z {:.1e} N",
+            (f.x - c.displaced * 0.5).abs(),
+            (f.z - 2.0 * c.displaced * 2.0).abs()
+        );
         // along x: displaced (Ca_t = 0); along z: displaced * (1 + Ca_n) = 2 displaced.
         assert!((f.x - c.displaced * 0.5).abs() < 1e-12);
         assert!((f.z - 2.0 * c.displaced * 2.0).abs() < 1e-12);

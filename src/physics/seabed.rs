@@ -78,7 +78,14 @@ mod tests {
         let a = 0.09 * 30.0;
         let f = seabed_force(V3::new(0.0, 0.0, -320.0026), V3::new(0.0, 0.0, -0.01), a, &sb(0.0));
         let expected = a * (3.0e6 * 0.0026 + 3.0e5 * 0.01);
-        assert!((f.z - expected).abs() < 1e-6 * expected, "{f:?}");
+        println!(
+            "seabed normal force {:.6} N: {:.1e} relative",
+            f.z,
+            (f.z - expected).abs() / expected
+        );
+        // Measured 7.6e-12: the round-off of the 2.6 mm penetration taken from -320.0026 m
+        // (320 x 1.1e-16 / 0.0026); tolerance 3e-11 (3x).
+        assert!((f.z - expected).abs() < 3e-11 * expected, "{f:?}");
         assert_eq!((f.x, f.y), (0.0, 0.0));
     }
 
@@ -95,12 +102,22 @@ mod tests {
         let x = V3::new(0.0, 0.0, -320.003);
         let fast = seabed_force(x, V3::new(0.3, -0.4, 0.0), a, &sb(0.6));
         let fh = V3::new(fast.x, fast.y, 0.0);
+        println!(
+            "fast sliding: |F_h| {:.1e} relative from mu F_z",
+            (fh.norm() - 0.6 * fast.z).abs() / fast.z
+        );
         // tanh(0.5 / 1e-3) = 1: full Coulomb friction opposite the velocity.
-        assert!((fh.norm() - 0.6 * fast.z).abs() < 1e-9 * fast.z);
+        // Measured 0 (tanh(500) is 1 exactly); 1e-12 is round-off.
+        assert!((fh.norm() - 0.6 * fast.z).abs() < 1e-12 * fast.z);
         assert!(fh.dot(V3::new(0.3, -0.4, 0.0)) < 0.0);
         // Slow sliding: smoothed, |F_h| = mu F_z tanh(v / v_c).
         let slow = seabed_force(x, V3::new(5e-4, 0.0, 0.0), a, &sb(0.6));
         let expected = 0.6 * slow.z * (0.5f64).tanh();
-        assert!((slow.x + expected).abs() < 1e-9 * expected);
+        println!(
+            "slow sliding: {:.1e} relative from mu F_z tanh(v / v_c)",
+            (slow.x + expected).abs() / expected
+        );
+        // Measured 0; 1e-12 is round-off.
+        assert!((slow.x + expected).abs() < 1e-12 * expected);
     }
 }

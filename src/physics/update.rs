@@ -70,7 +70,10 @@ mod tests {
         let m2 = plus_diag(scale(added, 4.0), 4.0 * mass);
         let m3 = plus_diag(scale(added, 2.0), (2.0 - xi * h) * mass);
         let literal = m1.solve(f * (2.0 * h * h) + m2.mul_vec(x) - m3.mul_vec(xp));
-        assert!((ours - literal).norm() < 1e-9, "{ours:?} vs {literal:?}");
+        println!("increment form against Eq. 71: {:.2e} m", (ours - literal).norm());
+        // Two roundings of the same arithmetic: measured 5.7e-14 m on positions of 850 m (one ulp
+        // is 1.1e-13 m); tolerance 1e-12 m, about 10 ulps (3x would be under one ulp).
+        assert!((ours - literal).norm() < 1e-12, "{ours:?} vs {literal:?}");
     }
 
     #[test]
@@ -88,7 +91,12 @@ mod tests {
             x = xn;
         }
         // ... then x(t) = a t^2 / 2 exactly (to round-off) at t = 1 s.
-        assert!((x.z - (-5.0)).abs() < 1e-10, "{}", x.z);
+        println!(
+            "uniform acceleration after 100 steps: {:.2e} m from -5 m",
+            (x.z + 5.0).abs()
+        );
+        // Measured 1.4e-13 m after 100 steps; tolerance 1e-12 m (round-off, about 10 ulps).
+        assert!((x.z - (-5.0)).abs() < 1e-12, "{}", x.z);
     }
 
     #[test]
@@ -110,8 +118,14 @@ mod tests {
             }
         }
         let expected = (-xi * 10.0 / 2.0f64).exp();
+        println!(
+            "last crest {peak_last:.8} vs exp(-xi t / 2) {expected:.8} ({:.2e} relative)",
+            (peak_last - expected).abs() / expected
+        );
+        // The envelope is the reference; the crest sits slightly off it (the damped frequency's
+        // phase and the sampled crest): measured 1.26e-4; tolerance 4e-4 (3x).
         assert!(
-            (peak_last - expected).abs() < 0.01 * expected,
+            (peak_last - expected).abs() < 4e-4 * expected,
             "{peak_last} vs {expected}"
         );
     }

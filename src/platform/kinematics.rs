@@ -72,6 +72,11 @@ mod tests {
     #[test]
     fn t_gb_is_orthonormal() {
         let t = at(0.0);
+        println!(
+            "T T^T - I {:.1e}, det - 1 {:.1e}",
+            (t * t.transpose() - Matrix3::identity()).norm(),
+            (t.determinant() - 1.0).abs()
+        );
         assert!((t * t.transpose() - Matrix3::identity()).norm() < 1e-14);
         assert!((t.determinant() - 1.0).abs() < 1e-14);
     }
@@ -84,7 +89,13 @@ mod tests {
         let omega = -t_dot * at(0.0).transpose();
         let w_num = Vector3::new(omega[(2, 1)], omega[(0, 2)], omega[(1, 0)]);
         let w = l_matrix(ANG[1], ANG[2]) * Vector3::from(RATES);
-        assert!((w - w_num).norm() < 1e-8 * w.norm(), "{w} vs {w_num}");
+        println!(
+            "L theta_dot against -T_dot T^T: {:.2e} relative",
+            (w - w_num).norm() / w.norm()
+        );
+        // The central difference's h^2 error at h = 1e-6 plus its round-off: measured 6.0e-11;
+        // tolerance 2e-10 (3x).
+        assert!((w - w_num).norm() < 2e-10 * w.norm(), "{w} vs {w_num}");
     }
 
     #[test]
@@ -93,7 +104,9 @@ mod tests {
         let l = |t: f64| l_matrix(ANG[1] + RATES[1] * t, ANG[2] + RATES[2] * t);
         let fd = (l(h) - l(-h)) / (2.0 * h);
         let ld = l_dot(ANG[1], ANG[2], RATES[1], RATES[2]);
-        assert!((fd - ld).norm() < 1e-7, "{fd} vs {ld}");
+        println!("L_dot against its finite difference: {:.2e}", (fd - ld).norm());
+        // Measured 3.9e-12 (h = 1e-5); tolerance 1.2e-11 (3x).
+        assert!((fd - ld).norm() < 1.2e-11, "{fd} vs {ld}");
     }
 
     #[test]
@@ -104,6 +117,11 @@ mod tests {
         let (spin, spin_dot) = (0.94, 0.1);
         let m = gyroscopic_moment(&j, &w, spin, spin_dot);
         let eq75 = Vector3::new(spin_dot, w.z * spin, -w.y * spin) * 3.876e7;
-        assert!((m - eq75).norm() < 1e-9 * eq75.norm());
+        println!(
+            "gyroscopic moment against Eq. 75: {:.2e} relative",
+            (m - eq75).norm() / eq75.norm()
+        );
+        // Measured 0; 1e-13 is round-off.
+        assert!((m - eq75).norm() < 1e-13 * eq75.norm());
     }
 }

@@ -67,6 +67,12 @@ mod tests {
             inertia: Matrix3::zeros(),
         };
         let mp = assemble(&[c(2.0, 1.0), c(1.0, -2.0)]);
+        println!(
+            "cm {:.1e}, Ixx {:.1e} from 6, Izz {:.1e}",
+            mp.cm.z.abs(),
+            (mp.inertia[(0, 0)] - 6.0).abs(),
+            mp.inertia[(2, 2)].abs()
+        );
         assert_eq!(mp.mass, 3.0);
         assert!(mp.cm.z.abs() < 1e-15);
         // Ixx = sum m z^2 = 2 + 4 = 6, Izz = 0.
@@ -77,6 +83,11 @@ mod tests {
     fn uniform_rod_inertia() {
         // Uniform rod: centre at L/2, I = m L^2 / 12.
         let (sc, i) = tapered_rod(12.0, 2.0, 1.0, 1.0);
+        println!(
+            "rod centre {:.1e} from 1, I {:.1e} from 4",
+            (sc - 1.0).abs(),
+            (i[(0, 0)] - 4.0).abs()
+        );
         assert!((sc - 1.0).abs() < 1e-12);
         assert!((i[(0, 0)] - 4.0).abs() < 1e-12);
     }

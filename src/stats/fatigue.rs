@@ -50,15 +50,23 @@ mod tests {
 
     #[test]
     fn constant_amplitude_sine_matches_the_closed_form() {
-        // 100 periods of 0.9 MN +- 0.3 MN: D = n s^m / a_D with s = 0.6 MN / (2 pi d^2 / 4).
+        // 100 periods of 0.9 MN +- 0.3 MN from the mean: 99.5 cycles of the full 0.6 MN range and
+        // two half cycles of 0.3 MN at the ends (as ASTM E1049 counts the residue), so
+        // D = sum n s^m / a_D with s = range / (2 pi d^2 / 4) exactly.
         let curve = TnCurve::studless_chain(0.062);
         let x: Vec<f64> = (0..=100_000)
             .map(|i| 0.9e6 + 0.3e6 * (2.0 * std::f64::consts::PI * i as f64 / 1000.0).sin())
             .collect();
         let d = curve.damage(&count(&x));
         let s = 0.6e6 / (2.0 * std::f64::consts::PI * 0.062 * 0.062 / 4.0) / 1e6;
-        let closed = 100.0 * s.powi(3) / 6.0e10;
-        assert!((d - closed).abs() < 0.01 * closed, "{d} vs {closed}");
+        let closed = (99.5 * s.powi(3) + 2.0 * 0.5 * (s / 2.0).powi(3)) / 6.0e10;
+        println!(
+            "sine damage {d:.6e} vs closed form {closed:.6e} ({:.2e} relative)",
+            (d - closed).abs() / closed
+        );
+        // Measured 3.1e-15 (was 0.4 % against 100 whole cycles, the ends left out); 1e-12 is
+        // round-off.
+        assert!((d - closed).abs() < 1e-12 * closed, "{d} vs {closed}");
     }
 
     #[test]
@@ -70,6 +78,11 @@ mod tests {
             count: 1.0,
         }];
         let r = TnCurve::studless_chain(0.062).damage(&c) / TnCurve::studless_chain(0.09).damage(&c);
-        assert!((r - (0.09f64 / 0.062).powi(6)).abs() < 1e-9 * r && r > 9.0);
+        println!(
+            "damage ratio {r}: {:.1e} relative from (0.09 / 0.062)^6",
+            (r - (0.09f64 / 0.062).powi(6)).abs() / r
+        );
+        // Round-off: measured 3.8e-16; 1e-12 (not 3x, below machine-dependent powf round-off).
+        assert!((r - (0.09f64 / 0.062).powi(6)).abs() < 1e-12 * r && r > 9.0);
     }
 }

@@ -94,13 +94,22 @@ mod tests {
     #[test]
     fn fits_recover_the_parameters_within_the_sampling_error() {
         // n = 500 maxima of Gumbel(1.9 MN, 60 kN): each estimate within 3 standard errors
-        // (ML: 0.047 beta for mu and 0.035 beta for beta at n = 500).
+        // (ML: 0.047 beta for mu and 0.035 beta for beta at n = 500). A statistical test: the
+        // tolerance is set by the estimators' standard errors (measured at most 1.27 of them for
+        // ML and 1.78 for the moments over the 5 seeds), not by 3x a measurement.
         let (mu, beta, n) = (1.9e6, 6.0e4, 500);
         for seed in 1..=5 {
             let x = samples(mu, beta, n, seed);
             let ml = Gumbel::max_likelihood(&x);
             let mm = Gumbel::moments(&x);
             let (se_mu, se_beta) = ml.ml_standard_errors(n);
+            println!(
+                "seed {seed}: ML mu {:+.2}, beta {:+.2}; moments mu {:+.2}, beta {:+.2} ML standard errors",
+                (ml.mu - mu) / se_mu,
+                (ml.beta - beta) / se_beta,
+                (mm.mu - mu) / se_mu,
+                (mm.beta - beta) / se_beta
+            );
             assert!((ml.mu - mu).abs() < 3.0 * se_mu, "seed {seed}: mu {}", ml.mu);
             assert!((ml.beta - beta).abs() < 3.0 * se_beta, "seed {seed}: beta {}", ml.beta);
             // Moments are less efficient: allow 4 ML standard errors.
@@ -111,10 +120,17 @@ mod tests {
     #[test]
     fn quantiles() {
         let g = Gumbel { mu: 100.0, beta: 10.0 };
+        println!(
+            "mode {:.1e} from 100; p90 {:.1e} from 100 + 10 x 2.250367",
+            (g.quantile((-1.0f64).exp()) - 100.0).abs(),
+            (g.quantile(0.9) - (100.0 + 10.0 * 2.250_367)).abs()
+        );
         assert!(
             (g.quantile((-1.0f64).exp()) - 100.0).abs() < 1e-12,
             "the mode is the exp(-1) quantile"
         );
+        // -ln(-ln 0.9) = 2.2503673 is given to 7 digits here: measured 3.3e-6 from it, and 1e-5
+        // (3x) is also the constant's rounding times beta.
         assert!((g.quantile(0.9) - (100.0 + 10.0 * 2.250_367)).abs() < 1e-5);
     }
 }

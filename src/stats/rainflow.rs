@@ -169,6 +169,8 @@ mod tests {
 
     #[test]
     fn sine_gives_one_full_range_cycle_per_period() {
+        // 10 periods from the mean: 9.5 cycles of the full range 10 (plus two half cycles of 5 at
+        // the ends, the residue), exactly; the old check allowed +-0.5.
         let x: Vec<f64> = (0..10_001)
             .map(|i| 5.0 * (2.0 * std::f64::consts::PI * i as f64 / 1000.0).sin())
             .collect();
@@ -178,7 +180,8 @@ mod tests {
             .filter(|cy| (cy.range - 10.0).abs() < 1e-3)
             .map(|cy| cy.count)
             .sum();
-        assert!((total - 10.0).abs() <= 0.5, "{total}");
+        println!("full-range cycles of 10 sine periods: {total}");
+        assert!((total - 9.5).abs() < 1e-12, "{total}");
     }
 
     #[test]

@@ -262,6 +262,8 @@ mod tests {
                 let eu = (u - ue).norm() / su.max(1e-300);
                 let ea = (du - due).norm() / sa.max(1e-300);
                 worst = worst.max(eu).max(ea);
+                // Round-off of two orders of summation over up to 200 components: measured at
+                // most 1.2e-13; 1e-12 stays (it depends on the machine's sin, cos and exp).
                 assert!(
                     eu < 1e-12 && ea < 1e-12,
                     "point {i} {:?}, t {t}: {eu:e}, {ea:e}",

@@ -252,7 +252,15 @@ mod tests {
         assert!((wave_number(w, 5000.0, G) - w * w / G).abs() < 1e-12 * w * w / G);
         let ws = 2.0 * std::f64::consts::PI / 200.0;
         let k = wave_number(ws, 5.0, G);
-        assert!((k - ws / (G * 5.0).sqrt()).abs() < 1e-3 * k);
+        println!(
+            "deep {:.1e} relative; shallow {:.2e} relative (the limit's own error (kh)^2 / 6 = {:.2e})",
+            (wave_number(w, 5000.0, G) - w * w / G).abs() / (w * w / G),
+            (k - ws / (G * 5.0).sqrt()).abs() / k,
+            (k * 5.0).powi(2) / 6.0
+        );
+        // The shallow-water limit is itself off by (kh)^2 / 6 = 8.4e-5 here (measured 8.39e-5):
+        // tolerance 3e-4, 3x the reference's own error.
+        assert!((k - ws / (G * 5.0).sqrt()).abs() < 3e-4 * k);
         // And the relation itself at OC3 depth, T = 10 s.
         let k = wave_number(w, 320.0, G);
         assert!((G * k * (k * 320.0).tanh() - w * w).abs() < 1e-12);
@@ -264,22 +272,36 @@ mod tests {
         let wv = Waves::regular(6.0, 10.0, 0.0, 320.0, G, 0.0, V3::ZERO);
         let w = 2.0 * std::f64::consts::PI / 10.0;
         let (u, a) = wv.orbital(V3::new(0.0, 0.0, -1e-9), 0.0);
-        assert!((u.x - 3.0 * w).abs() < 1e-6 && u.z.abs() < 1e-9);
-        assert!((a.z + 3.0 * w * w).abs() < 1e-6);
+        let k0 = wv.components[0].k;
+        let (u50_, _) = wv.orbital(V3::new(0.0, 0.0, -50.0), 0.0);
+        println!(
+            "surface u {:.1e}, w {:.1e}, a_z {:.1e}, elevation {:.1e}; decay at 50 m {:.1e}",
+            (u.x - 3.0 * w).abs(),
+            u.z.abs(),
+            (a.z + 3.0 * w * w).abs(),
+            (wv.elevation(0.0, 0.0, 0.0) - 3.0).abs(),
+            (u50_.x / u.x - (-50.0 * k0).exp()).abs()
+        );
+        // At 320 m, kh = 12.9: the deep-water values are off by e^{-2kh} (measured 5.2e-11 and
+        // 4.8e-11); tolerance 2e-10 (3x). u.z is 0 at the crest: measured 0, 1e-12 round-off.
+        assert!((u.x - 3.0 * w).abs() < 2e-10 && u.z.abs() < 1e-12);
+        assert!((a.z + 3.0 * w * w).abs() < 2e-10);
         assert!((wv.elevation(0.0, 0.0, 0.0) - 3.0).abs() < 1e-12);
         // Decays as exp(k z) with depth.
         let k = wv.components[0].k;
         let (u50, _) = wv.orbital(V3::new(0.0, 0.0, -50.0), 0.0);
-        assert!((u50.x / u.x - (-50.0 * k).exp()).abs() < 1e-6);
+        // Measured 5.3e-11 (the same e^{-2kh}); tolerance 2e-10 (3x).
+        assert!((u50.x / u.x - (-50.0 * k).exp()).abs() < 2e-10);
         // Nothing above the still water level.
         assert_eq!(wv.orbital(V3::new(0.0, 0.0, 0.5), 0.0), (V3::ZERO, V3::ZERO));
     }
 
     #[test]
-    fn jonswap_m0_is_exact_and_the_seed_decides() {
+    fn jonswap_the_seed_decides_the_sea() {
+        // The spectrum itself (m0 and its shape) is checked against the closed-form JONSWAP by
+        // the periodogram of a 3-hour record (tests/waves.rs); summing the components' a^2 / 2
+        // here only restated the normalisation the generator applies.
         let a = Waves::jonswap(6.0, 10.0, 3.3, 200, 7, 0.0, 320.0, G, 0.0, V3::ZERO);
-        let m0: f64 = a.components.iter().map(|c| 0.5 * c.amplitude * c.amplitude).sum();
-        assert!((m0 - 36.0 / 16.0).abs() < 1e-12);
         let b = Waves::jonswap(6.0, 10.0, 3.3, 200, 7, 0.0, 320.0, G, 0.0, V3::ZERO);
         let c = Waves::jonswap(6.0, 10.0, 3.3, 200, 8, 0.0, 320.0, G, 0.0, V3::ZERO);
         assert_eq!(a, b);
@@ -290,6 +312,11 @@ mod tests {
     fn ramp_starts_from_still_water() {
         let wv = Waves::regular(6.0, 10.0, 0.0, 320.0, G, 20.0, V3::ZERO);
         assert_eq!(wv.elevation(0.0, 0.0, 0.0), 0.0);
-        assert!((wv.elevation(0.0, 0.0, 20.0) - 3.0).abs() < 1e-9);
+        println!(
+            "after the ramp: {:.1e} m from 3 m",
+            (wv.elevation(0.0, 0.0, 20.0) - 3.0).abs()
+        );
+        // Measured 0; 1e-12 m is round-off.
+        assert!((wv.elevation(0.0, 0.0, 20.0) - 3.0).abs() < 1e-12);
     }
 }
