@@ -80,8 +80,9 @@ fn mass_properties_match_the_published_system() {
     // +-a_x, +-a_y, +-a_z about its centre, with a_x^2 = 3 (Iyy + Izz - Ixx) / (2 m) etc. (so that
     // the six reproduce its principal inertia), and the whole system's mass, centre of mass and
     // inertia about O_t by direct summation over the 24 points, sum m_i (|r_i|^2 I - r_i r_i^T),
-    // with no parallel-axis formula. Round-off only: measured 0 to 3e-16; tolerance 1e-13 of
-    // the largest inertia (machine round-off, not tightened further).
+    // with no parallel-axis formula. Round-off only: measured mass 1.2e-16, centre of mass
+    // 1.4e-14 m, inertia 2.2e-16 of the largest; tolerances 1e-13, 1e-11 m and 1e-13 (the
+    // round-off level, not 3x).
     let (mut m, mut first, mut j) = (0.0, Vector3::zeros(), Matrix3::zeros());
     for b in &c.spec.bodies {
         let [ixx, iyy, izz] = b.inertia;
@@ -175,8 +176,8 @@ fn free_decay_periods_match_oc3() {
     // eigenanalysis of OC3 phase IV): surge 0.008 Hz (125 s), heave 0.0324 Hz (30.9 s), pitch
     // 0.034 Hz (29.2 s), yaw 0.121 Hz (8.26 s). FAST models the hydrodynamics by potential flow,
     // this model by Morison strips, so a difference of about 1 % is the peer's model, not an
-    // error here. Measured: surge 125.68 s (+0.54 %), heave 30.70 s (-0.65 %), pitch 29.63 s
-    // (+1.47 %), yaw 8.28 s (+0.24 %). Tolerances 3x those (heave 2 %, pitch 4.5 %, yaw 0.8 %),
+    // error here. Measured: surge 125.68 s (+0.54 %), heave 30.70 s (-0.66 %), pitch 29.63 s
+    // (+1.46 %), yaw 8.281 s (+0.26 %). Tolerances 3x those (heave 2 %, pitch 4.5 %, yaw 0.8 %),
     // except surge: 0.008 Hz has one significant digit, so the reference itself only says
     // 0.0075 to 0.0085 Hz, 117.6 to 133.3 s; tolerance 6.3 %, set by that rounding.
     for (dof, col, period, tol) in [
@@ -591,7 +592,7 @@ fn lc1_against_the_frequency_domain(kin: &str) {
     );
     // The reference is the linearised model (drag linearised, linear mooring stiffness), whose
     // own error the time domain sees too. Measured: undisplaced surge +0.92 %, pitch -0.13 %;
-    // displaced surge +1.45 %, pitch -0.14 % (their second-order drift and its interaction).
+    // displaced surge +1.45 %, pitch -0.15 % (their second-order drift and its interaction).
     // Tolerances 3x, per kinematics.
     let (tol_s, tol_p) = if kin == "undisplaced" {
         (0.03, 0.004)
