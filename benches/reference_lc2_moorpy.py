@@ -42,7 +42,7 @@ What it does
      moment, under the steady 8 m/s thrust: the check that the case's hydrostatic inputs are the
      geometry's (the published C33 and C55 are 0.18 % below rho g A_wp and rho g (I_wp + V0 z_B)
      by the same factor; the pitch stiffness is the small difference of the weight's and the
-     buoyancy's moments, so this moves the pitch by about 0.7 %).
+     buoyancy's moments, so this moves the pitch by 0.57 % and the surge by 0.13 %).
    - ``thrust_sweep``: ``case_inputs`` under fixed thrust magnitudes along the shaft, 360 to
      420 kN in steps of 2.5 kN, for comparing a dynamic run at its own mean thrust.
 

@@ -412,7 +412,7 @@ fn lc2_mean_offset_is_the_static_equilibrium_under_the_mean_thrust() {
     // With the LC2 wave the dynamic mean differs from MoorPy's equilibrium under the steady 8 m/s
     // thrust (`steady_wind.case_inputs`) in two ways, which the test separates:
     // - the mean thrust is higher: the relative wind's mean square is U^2 plus the hub's
-    //   velocity variance (measured 398.8 against 384.0 kN, +3.8 %, worth +3.9 % in surge);
+    //   velocity variance (measured 398.8 against 384.0 kN, +3.8 %, worth +4.0 % in surge);
     // - first-order waves leave a mean load. With the strips' kinematics at rest (the default,
     //   `platform.wave_kinematics = "undisplaced"`) what remains is the normal projection on the
     //   tilted axis (pitch times the vertical water velocity and acceleration), a second-order
