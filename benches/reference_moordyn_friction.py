@@ -61,10 +61,13 @@ it is from converged in FricDamp.
 Time step with friction: below saturation the friction is a linear damper c = mu FricDamp on a
 node of mass m = 77.7066 kg/m x 21.25 m = 1651 kg (tangential: Cat = 0, no added mass). RK2 is
 stable for c dtM / m <= 2, i.e. dtM <= 2 m / (mu FricDamp) = 6.6e-5 s at FricDamp = 1e8 (6.6e-4
-at 1e7, 6.6e-3 at 1e6). The reference uses dtM = 2e-5 s (0.3 of the limit); the runs without a
-stiff friction use dtM = 5e-4 s (as the waves reference; the axial wave needs < ~1e-2 s with
-21.25 m segments). ``checks.dtM`` repeats each of the three main runs with dtM halved: every
-FairTen1 statistic must move by < 0.1 %.
+at 1e7, 6.6e-3 at 1e6). Checked at FricDamp = 1e7 over 100 s: dtM = 4e-4 and 6e-4 s (0.6 and 0.9
+of the limit) agree to 0.001 %, 8e-4 and 1e-3 s (1.2 and 1.5 of it) do not blow up (the
+saturation at mu N bounds the instability) but chatter and shift the AnchTen1 mean and max by
+0.2-0.4 %. The reference uses dtM = 2e-5 s (0.3 of the limit); the runs without a stiff friction
+use dtM = 5e-4 s (as the waves reference; MoorDyn reports a CFL factor of 0.008 for it with
+these 21.25 m segments). ``checks.dtM`` repeats each of the three main runs with dtM halved:
+every FairTen1 statistic must move by < 0.1 %.
 
 Other MoorDyn settings (all in the generated input file; every value is also in the JSON)
 ----------------------------------------------------------------------------------------
@@ -75,8 +78,16 @@ axial_damping = -0.8), EI = 0, Cdn = 1.6, Can = 1.0, Cdt = 0.1, Cat = 0.0. Optio
 WtrDpth 200, rho 1025, g 9.80665, FrictionCoefficient 0.5 (0 in ``nofriction``), FricDamp as
 above, StatDynFricScale 1 (default: static = dynamic friction, as the case's single mu), no
 waves or current, dtIC 1, TmaxIC 1000, threshIC 1e-5 (tight static solve), writeLog 1,
-disableOutTime 1. MoorDyn's static initialisation is the same in all runs (friction vanishes at
-rest in its law), so all runs start from the same state (FairTen1 = 180.84 kN, Fx = 55.07 kN).
+disableOutTime 1.
+
+Static state (t = 0): MoorDyn's own static solve (``moordyn.Init``), done once on the
+frictionless twin of the model at dtM = 5e-4 s, saved with ``moordyn.SaveState`` and loaded by
+every run (``moordyn.Init_NoIC`` + ``moordyn.LoadState``; a reloaded run continues bit for bit
+like the original). Reasons: MoorDyn's IC solver integrates in pseudo time with the run's dtM,
+so at dtM = 2e-5 s it does not converge within TmaxIC = 1000 s (residual 7e-3 m/s^2 instead of
+9e-5) and costs ~40x more; and MoorDyn's friction vanishes at rest, so the frictionless
+equilibrium is the friction model's static state as well. All runs therefore start from the
+same state: FairTen1 = 180.837 kN, Fx = 55.072 kN, Fz = -172.247 kN.
 
 How to run
 ----------
@@ -726,6 +737,8 @@ def main(argv):
         },
         "stats_window": f"t >= {STATS_FROM_S:g} s",
         "static_t0": run_summary(runs["coulomb"], case)["static_t0"],
+        "stats_t_ge_100s": {n: window_stats(runs[n]) for n in ("coulomb", "fricdamp200",
+                                                                "nofriction")},
         "runs": {k: run_summary(r, case) for k, r in runs.items()},
         "checks": checks,
         "input_files": {k: runs[k]["input_file"] for k in ("coulomb", "fricdamp200", "nofriction")},

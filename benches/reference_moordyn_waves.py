@@ -20,7 +20,8 @@ What it does
    MoorDyn's own .out file), and ``AnchSegTen1`` = |T + Td| of the bottom segment
    (``moordyn.GetLineNodeTen(line, 0)``), which is the quantity vfmoor calls AnchTen (the bottom
    element's axial force). The t = 0 row is the static state after ``moordyn.Init``.
-4. Writes ``tests/data/moordyn_chain_regular_waves.csv`` (+ the secondary CSVs listed below) and
+4. Writes ``tests/data/moordyn_chain_regular_waves.csv`` (the reference run ``airy``),
+   ``tests/data/moordyn_chain_regular_waves_wavekin7.csv`` (run ``wavekin7``, below) and
    ``tests/data/moordyn_chain_regular_waves.json`` (version, every option, line type, time steps,
    input files, static tensions, statistics of FairTen1/AnchTen1/AnchSegTen1 over t >= 60 s,
    and the checks).
@@ -56,9 +57,12 @@ MoorDyn 2.7.2 offers two ways, and this script runs both:
   cannot be told to drop: (1) it applies Wheeler stretching to all internally computed waves
   (z_s = h (z + h) / (eta + h) - h), so at the top node (z = -5 m) the kinematics are those of
   z = -7.5 m under a crest and of z = -2.1 m under a trough (-9.5 % / +12 % in velocity amplitude
-  there); (2) its only ramp, ``WaveKin_rampT``, is linear, r = t / rampT (found by probing the
-  Froude-Krylov force, see below); this run uses ``WaveKin_rampT 20``. The statistics window
-  t >= 60 s is past either ramp.
+  there); (2) its only ramp, ``WaveKin_rampT``, is linear, r = t / rampT (measured: the
+  Froude-Krylov force on a node divided by the local fluid acceleration grows as t / 20 up to
+  t = 20 s; ``moordyn.GetWavesKin`` does not show the ramp, MoorDyn applies it inside the line);
+  this run uses ``WaveKin_rampT 20``. The statistics window t >= 60 s is past either ramp. The
+  stretching changes the t >= 60 s statistics little (``checks.stretching_effect``: FairTen1
+  std +0.9 %, mean +0.02 %), because the drag and inertia near the top carry a small share.
 * ``still``: ``WaveKin 0``. Must give a constant tension (it does: FairTen1 stays within 1.3 N,
   2e-5 of it, the residual of MoorDyn's static solve); it is the wave-off tension reported in
   the JSON, and it shows that in the two other runs the kinematics are really active (their
@@ -108,7 +112,8 @@ How to run
     python3 benches/reference_moordyn_waves.py          # needs PyPI the first time (venv)
     python3 benches/reference_moordyn_waves.py --no-checks   # the three main runs only
 
-It takes about 2 minutes on one core (8 MoorDyn runs of 200 s). Options: ``--out-dir`` (default
+It takes 5-10 minutes on one core (7 MoorDyn runs of 200 s; the WaveKin 7 ones are the
+slowest, and the Python evaluation of the external kinematics adds ~20 %). Options: ``--out-dir`` (default
 tests/data), ``--keep-tmp`` (keep and print the MoorDyn work folders with the .dat, .log and
 wave_frequencies.txt), ``--verbose`` (show MoorDyn's console output).
 
@@ -732,6 +737,9 @@ def main(argv):
         },
         "static_t0": run_summary(runs["airy"])["static_t0"],
         "stats_window": f"t >= {STATS_FROM_S:g} s",
+        "stats_t_ge_60s": window_stats(runs["airy"]),
+        "stats_t_ge_60s_wavekin7": window_stats(runs["wavekin7"]),
+        "wave_off_tension": run_summary(runs["still"])["stats_t_ge_60s"],
         "runs": {k: run_summary(r) for k, r in runs.items()},
         "checks": checks,
         "input_files": {k: {"dat": r["input_file"], "wave_frequencies.txt": r["wave_frequencies_txt"]}

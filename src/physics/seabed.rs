@@ -123,7 +123,14 @@ mod tests {
             &sb(0.0),
         );
         let expected = a * (3.0e6 * 0.0026 + 3.0e5 * 0.01);
-        assert!((f.z - expected).abs() < 1e-9 * expected, "{f:?}");
+        println!(
+            "seabed normal force {:.6} N: {:.1e} relative",
+            f.z,
+            (f.z - expected).abs() / expected
+        );
+        // Measured 7.6e-12: the round-off of the 2.6 mm penetration taken from -320.0026 m
+        // (320 x 1.1e-16 / 0.0026); tolerance 3e-11 (3x).
+        assert!((f.z - expected).abs() < 3e-11 * expected, "{f:?}");
         assert_eq!((f.x, f.y), (0.0, 0.0));
     }
 
@@ -147,15 +154,22 @@ mod tests {
         let x = V3::new(1.0, 0.0, -320.003);
         let fz = a * 3.0e6 * 0.003;
         // 1 mm from its anchor at rest: the spring a k_s 1e-3 = 8.1 kN < 0.6 fz = 14.6 kN, held.
+        // Round-off: 1 - 0.999 is 1e-3 to 1e-13 relative, 320.003 - 320 is 3e-3 to 5e-12; the
+        // tolerances are 3x what those give (measured 1.1e-13 and 4.7e-12 relative).
         let (f, anchor) = seabed_force(x, V3::ZERO, [0.999, 0.0], a, 1e5, &sb(0.6));
-        assert!((f.x + a * 3.0e6 * 1e-3).abs() < 1e-6, "{f:?}");
+        println!(
+            "held: {:.1e} relative",
+            (f.x + a * 3.0e6 * 1e-3).abs() / (a * 3.0e6 * 1e-3)
+        );
+        assert!((f.x + a * 3.0e6 * 1e-3).abs() < 1e-12 * a * 3.0e6 * 1e-3, "{f:?}");
         assert_eq!(anchor, [0.999, 0.0]);
         // 1 cm away and moving: the trial force exceeds mu N, which it is cut to, opposite the
         // offset; the anchor moves to mu N / k_s behind the node.
         let v = V3::new(0.3, -0.4, 0.0);
         let (f, anchor) = seabed_force(x, v, [0.99, 0.0], a, 1e5, &sb(0.6));
         let fh = (f.x * f.x + f.y * f.y).sqrt();
-        assert!((fh - 0.6 * fz).abs() < 1e-9 * fz);
+        println!("sliding: {:.1e} relative", (fh - 0.6 * fz).abs() / fz);
+        assert!((fh - 0.6 * fz).abs() < 2e-11 * fz);
         assert!(f.x < 0.0);
         let back = ((x.x - anchor[0]).powi(2) + (x.y - anchor[1]).powi(2)).sqrt();
         assert!((back - 0.6 * fz / (a * 3.0e6)).abs() < 1e-12);
