@@ -33,6 +33,14 @@ pub enum Error {
     )]
     PlatformNonFinite { realization: usize, time: f64 },
 
+    /// The platform's equations of motion had no solution (a singular mass matrix).
+    #[error(
+        "the platform's equations of motion could not be solved at t = {time:.3} s in realization {realization}: \
+         their matrix M_s + h C_s / 2 is singular; the output so far is kept\n  \
+         fix: give every degree of freedom mass or inertia ([[bodies]] mass and inertia, the Morison strips' added mass)"
+    )]
+    PlatformSingular { realization: usize, time: f64 },
+
     /// Reading or writing a file failed.
     #[error("{path}: {source}")]
     Io {

@@ -308,7 +308,7 @@ fn three_hour_jonswap_realizations_are_gaussian_seas_of_the_spectrum() {
     for i in 0..12 {
         let m = ens.member(i).unwrap();
         let w = &m.coupled.waves;
-        let mut acc = Accumulator::new(&names, 20.0, 10800.0, TnCurve::studless_chain(0.0625), 1e4);
+        let mut acc = Accumulator::new(&names, 20.0, 10800.0, &[TnCurve::studless_chain(0.0625)], 1e4);
         let mut eta = vec![];
         for k in 0..=(10820 * 4) {
             let t = k as f64 * dt;

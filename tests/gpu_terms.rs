@@ -41,6 +41,7 @@ fn oc3_line() -> LineParams {
         ca_normal: 1.0,
         ca_tangential: 0.2,
         plausibility_check: true,
+        nominal_diameter: None,
     };
     let g = LineGeometry {
         anchor: V3::new(853.87, 0.0, -320.0),

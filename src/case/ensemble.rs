@@ -82,6 +82,24 @@ pub fn validate_ensemble(spec: &CaseFile, file: &Path) -> Result<(), Error> {
     )?;
     positive(file, "fatigue.m", f.m, "T-N slope, e.g. 3.0")?;
     positive(file, "fatigue.range_bin", f.range_bin, "histogram bin in N, e.g. 1e4")?;
+    if !(f.hours_per_year >= 0.0 && f.hours_per_year <= 8784.0) {
+        return Err(Error::input(
+            file,
+            "fatigue.hours_per_year",
+            format!("= {} h is not a share of a year (0 to 8784 h)", f.hours_per_year),
+            "give the hours a year this sea state lasts, e.g. 8766 for all year",
+        ));
+    }
+    for (i, t) in spec.line_types.iter().enumerate() {
+        if let Some(d) = t.nominal_diameter {
+            positive(
+                file,
+                &format!("line_types[{i}].nominal_diameter"),
+                d,
+                "nominal chain diameter in m, e.g. 0.0625",
+            )?;
+        }
+    }
     if let Some(d) = f.nominal_diameter {
         positive(
             file,

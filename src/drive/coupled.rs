@@ -61,6 +61,7 @@ pub struct CoupledBatch<'a> {
     next: Vec<Vector6<f64>>,
     moor: Vec<Vector6<f64>>,
     thrust: Vec<f64>,
+    singular: Vec<bool>,
     morison_seconds: Vec<f64>,
     pub steps_done: usize,
     pub timings: CoupledTimings,
@@ -95,6 +96,7 @@ impl<'a> CoupledBatch<'a> {
             from,
             moor: vec![Vector6::zeros(); r],
             thrust: vec![0.0; r],
+            singular: vec![false; r],
             morison_seconds: vec![0.0; r],
             steps_done: 0,
             timings: CoupledTimings::default(),
@@ -117,11 +119,13 @@ impl<'a> CoupledBatch<'a> {
     fn step_platforms(&mut self, t0: f64) {
         let case = self.case;
         let (seas, states, moor) = (&self.seas, &self.states, &self.moor);
-        let step_one = |(r, ((next, thrust), ms)): (usize, ((&mut Vector6<f64>, &mut f64), &mut f64))| {
+        type Slots<'s> = (((&'s mut Vector6<f64>, &'s mut f64), &'s mut bool), &'s mut f64);
+        let step_one = |(r, (((next, thrust), singular), ms)): (usize, Slots<'_>)| {
             let cp = seas[r];
             let (x, loads) = cp.model.step(&states[r], case.dt, t0, &cp.waves, &moor[r]);
             *next = x;
             *thrust = loads.thrust;
+            *singular = loads.singular;
             *ms += loads.morison_seconds;
         };
         if seas.len() > 1 {
@@ -129,6 +133,7 @@ impl<'a> CoupledBatch<'a> {
             self.next
                 .par_iter_mut()
                 .zip(self.thrust.par_iter_mut())
+                .zip(self.singular.par_iter_mut())
                 .zip(self.morison_seconds.par_iter_mut())
                 .enumerate()
                 .for_each(step_one);
@@ -136,6 +141,7 @@ impl<'a> CoupledBatch<'a> {
             self.next
                 .iter_mut()
                 .zip(self.thrust.iter_mut())
+                .zip(self.singular.iter_mut())
                 .zip(self.morison_seconds.iter_mut())
                 .enumerate()
                 .for_each(step_one);
@@ -171,6 +177,12 @@ impl Driver for CoupledBatch<'_> {
         self.step_platforms(t0);
         self.timings.platform += tp.elapsed().as_secs_f64();
         self.timings.platform_morison = self.morison_seconds.iter().sum();
+        if let Some(r) = self.singular.iter().position(|s| *s) {
+            return Err(Error::PlatformSingular {
+                realization: r,
+                time: t1,
+            });
+        }
         for (r, next) in self.next.iter().enumerate() {
             if !next.iter().all(|v| v.is_finite()) {
                 return Err(Error::PlatformNonFinite {

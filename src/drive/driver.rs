@@ -70,37 +70,64 @@ pub fn warn_unconverged(case: &Case, st: &Statics) {
     }
 }
 
-/// Where a row goes: `sink(realization, time, row)`.
-pub type RowSink<'a> = dyn FnMut(usize, f64, &[f64]) -> Result<(), Error> + 'a;
+/// One realization's row at one time.
+#[derive(Clone, Copy, Debug)]
+pub struct Row<'a> {
+    pub realization: usize,
+    /// Time [s].
+    pub t: f64,
+    /// The channels, in the driver's layout.
+    pub values: &'a [f64],
+    /// Whether it is an output row (every `output_dt`), not only a coupling step.
+    pub output: bool,
+}
 
-/// Runs `driver` from where it is to the end of the case: every `output_every` steps each
-/// realization's row goes to `sink(r, t, row)`, and `tick(steps done)` follows every step. The
-/// row at t = 0 goes first when nothing has run yet. Returns the failure that stopped it early,
-/// if one did (an error of `sink` is returned as the error).
+/// Where rows go.
+pub type RowSink<'a> = dyn FnMut(Row<'_>) -> Result<(), Error> + 'a;
+
+/// When rows are made: at the output rows only, or at every coupling step.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Rows {
+    Output,
+    EveryStep,
+}
+
+/// Runs `driver` from where it is to the end of the case: each realization's row goes to
+/// `sink` every `output_every` steps (or every step, marked, with [`Rows::EveryStep`]), and
+/// `tick(steps done)` follows every step. The row at t = 0 goes first when nothing has run yet.
+/// Returns the failure that stopped it early, if one did (an error of `sink` is returned as the
+/// error).
 pub fn run_loop(
     driver: &mut dyn Driver,
     case: &Case,
+    rows: Rows,
     sink: &mut RowSink<'_>,
     tick: &mut dyn FnMut(usize),
 ) -> Result<Option<Error>, Error> {
     let mut row = vec![0.0; driver.layout().len()];
-    let mut emit = |d: &dyn Driver, row: &mut [f64]| -> Result<(), Error> {
+    let mut emit = |d: &dyn Driver, row: &mut [f64], output: bool| -> Result<(), Error> {
         let t = d.steps_done() as f64 * case.dt;
         for r in 0..d.realizations() {
             d.layout().fill(&d.frame(r), row);
-            sink(r, t, row)?;
+            sink(Row {
+                realization: r,
+                t,
+                values: row,
+                output,
+            })?;
         }
         Ok(())
     };
     if driver.steps_done() == 0 {
-        emit(driver, &mut row)?;
+        emit(driver, &mut row, true)?;
     }
     for n in driver.steps_done()..case.coupling_steps() {
         if let Err(e) = driver.step() {
             return Ok(Some(e));
         }
-        if (n + 1) % case.output_every == 0 {
-            emit(driver, &mut row)?;
+        let output = (n + 1) % case.output_every == 0;
+        if output || rows == Rows::EveryStep {
+            emit(driver, &mut row, output)?;
         }
         tick(n + 1);
     }

@@ -2,7 +2,7 @@
 //! everything so far on disk.
 
 use super::coupled::CoupledBatch;
-use super::driver::{initial_statics, run_loop, warn_unconverged, Driver};
+use super::driver::{initial_statics, run_loop, warn_unconverged, Driver, Row, Rows};
 use super::factory::{self, Water};
 use super::prescribed::Prescribed;
 use super::summary::{self, PlatformSummary, RunInfo, RunReport, RunStatus, RunSummary};
@@ -81,7 +81,15 @@ pub fn run(case: &Case, opts: &RunOptions) -> Result<RunReport, Error> {
     };
     // The loop runs on a rayon worker so that the backend's per-step fork-join stays inside the
     // pool: injected from a foreign thread, each step pays a wake-up that costs more than the work.
-    let failure = rayon::scope(|_| run_loop(driver.as_mut(), case, &mut |_, t, row| writer.write(t, row), &mut tick))?;
+    let failure = rayon::scope(|_| {
+        run_loop(
+            driver.as_mut(),
+            case,
+            Rows::Output,
+            &mut |r: Row<'_>| writer.write(r.t, r.values),
+            &mut tick,
+        )
+    })?;
     if progress {
         eprintln!();
     }

@@ -77,7 +77,7 @@ pub fn write_outputs(dir: &Path, plan: &Plan, records: &[Record], run: EnsembleR
     let plots = plots::write_all(dir, records, plan.fatigue.range_bin, series.as_deref())?;
     let doc = EnsembleDoc {
         plan: plan.clone(),
-        statistics: summary::statistics(records, plan.window, plan.hs_target),
+        statistics: summary::statistics(records, plan.window, plan.hs_target, plan.fatigue.hours_per_year),
         plots: plots
             .iter()
             .map(|p| p.strip_prefix(dir).unwrap_or(p).display().to_string())

@@ -61,9 +61,9 @@ pub struct Plan {
     pub fatigue: FatigueSpec,
     /// The JONSWAP Hs every realization has (none when it is varied or the sea is not JONSWAP).
     pub hs_target: Option<f64>,
-    /// The nominal diameter used [m], and where it came from.
-    pub nominal_diameter: f64,
-    pub nominal_diameter_source: String,
+    /// The nominal diameter of each line [m], and where it came from.
+    pub nominal_diameters: Vec<f64>,
+    pub nominal_diameter_sources: Vec<String>,
     /// Realizations first..first + count - 1.
     pub first: usize,
     pub count: usize,
@@ -87,7 +87,7 @@ impl Plan {
             ("vary", self.vary == other.vary),
             (
                 "fatigue",
-                self.fatigue == other.fatigue && self.nominal_diameter == other.nominal_diameter,
+                self.fatigue == other.fatigue && self.nominal_diameters == other.nominal_diameters,
             ),
         ];
         checks.iter().find(|(_, same)| !same).map(|(n, _)| *n)
@@ -107,7 +107,8 @@ fn fnv1a(text: &str) -> String {
 pub struct Ensemble {
     pub base: Case,
     pub plan: Plan,
-    pub curve: TnCurve,
+    /// The T-N curve of each line.
+    pub curves: Vec<TnCurve>,
 }
 
 /// One realization to run: its index, seed, drawn inputs, and its platform and sea.
@@ -135,16 +136,25 @@ impl Ensemble {
         crate::case::validate_ensemble_record(spec, path)?;
         let stats_from = spec.ensemble.stats_from;
         let window = spec.ensemble.window.unwrap_or(spec.simulation.duration - stats_from);
-        let (d, source) = match spec.fatigue.nominal_diameter {
-            Some(d) => (d, "fatigue.nominal_diameter".to_string()),
-            None => {
-                let m = base.system.lines[0].mass_per_length;
-                (
-                    (m / 19.9e3).sqrt(),
-                    format!("the first line's {m} kg/m by the studless-chain mass 19.9e3 d^2 kg/m"),
-                )
-            }
-        };
+        let (diameters, sources): (Vec<f64>, Vec<String>) = spec
+            .lines
+            .iter()
+            .zip(&base.system.lines)
+            .map(|(l, p)| {
+                let t = spec.line_types.iter().find(|t| t.name == l.line_type);
+                match (t.and_then(|t| t.nominal_diameter), spec.fatigue.nominal_diameter) {
+                    (Some(d), _) => (d, format!("line_types \"{}\" nominal_diameter", l.line_type)),
+                    (None, Some(d)) => (d, "fatigue.nominal_diameter".to_string()),
+                    (None, None) => {
+                        let m = p.mass_per_length;
+                        (
+                            (m / 19.9e3).sqrt(),
+                            format!("{m} kg/m by the studless-chain mass 19.9e3 d^2 kg/m"),
+                        )
+                    }
+                }
+            })
+            .unzip();
         let f = &spec.fatigue;
         let plan = Plan {
             case: path.display().to_string(),
@@ -163,17 +173,20 @@ impl Ensemble {
                 .as_ref()
                 .filter(|w| w.kind == "jonswap" && !spec.ensemble.vary.iter().any(|v| v.key == "waves.hs"))
                 .and_then(|w| w.hs),
-            nominal_diameter: d,
-            nominal_diameter_source: source,
+            nominal_diameters: diameters.clone(),
+            nominal_diameter_sources: sources,
             first: 0,
             count: 0,
         };
-        let curve = TnCurve {
-            a_d: f.a_d,
-            m: f.m,
-            nominal_diameter: d,
-        };
-        Ok(Ensemble { base, plan, curve })
+        let curves = diameters
+            .iter()
+            .map(|&d| TnCurve {
+                a_d: f.a_d,
+                m: f.m,
+                nominal_diameter: d,
+            })
+            .collect();
+        Ok(Ensemble { base, plan, curves })
     }
 
     /// Realization `i`: its wave seed, drawn inputs, and its platform in its own sea, from

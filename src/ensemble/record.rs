@@ -70,16 +70,25 @@ impl Record {
 
 struct FatigueAcc {
     channel: usize,
+    curve: TnCurve,
     rainflow: Rainflow,
     damage: f64,
     cycles: f64,
     histogram: Vec<f64>,
 }
 
+/// Bins of a rainflow histogram at most; the last holds every larger range (1 GN at the default
+/// 10 kN bin: only a diverging record has such ranges, and it is recorded failed).
+pub const MAX_BINS: usize = 100_000;
+
+/// A channel beyond this magnitude (tension [N], offset [m] or [deg]) has diverged: no real
+/// floating system reaches it, and the realization is recorded failed.
+pub const DIVERGED: f64 = 1e10;
+
 fn add_cycle(acc_damage: &mut f64, acc_cycles: &mut f64, hist: &mut Vec<f64>, curve: &TnCurve, bin: f64, c: Cycle) {
     *acc_damage += curve.cycle_damage(&c);
     *acc_cycles += c.count;
-    let i = (c.range / bin) as usize;
+    let i = ((c.range / bin) as usize).min(MAX_BINS - 1);
     if hist.len() <= i {
         hist.resize(i + 1, 0.0);
     }
@@ -98,17 +107,18 @@ pub struct Accumulator {
     win_max: Vec<f64>,
     maxima: Vec<Vec<f64>>,
     fatigue: Vec<FatigueAcc>,
-    curve: TnCurve,
     range_bin: f64,
     elevation: Option<usize>,
     t_last: f64,
+    /// The first value beyond [`DIVERGED`] or not finite, as a reason.
+    diverged: Option<String>,
 }
 
 impl Accumulator {
     /// For rows of `names` (after `time`), statistics from `stats_from` [s], extreme windows of
-    /// `window` [s], fatigue of every `FairTen#` on `curve` with histograms in bins of
-    /// `range_bin` [N].
-    pub fn new(names: &[String], stats_from: f64, window: f64, curve: TnCurve, range_bin: f64) -> Accumulator {
+    /// `window` [s], fatigue of every `FairTen#` on its line's curve (`curves[i - 1]` for
+    /// `FairTen<i>`) with histograms in bins of `range_bin` [N].
+    pub fn new(names: &[String], stats_from: f64, window: f64, curves: &[TnCurve], range_bin: f64) -> Accumulator {
         let n = names.len();
         Accumulator {
             names: names.to_vec(),
@@ -121,19 +131,35 @@ impl Accumulator {
             fatigue: names
                 .iter()
                 .enumerate()
-                .filter(|(_, c)| c.starts_with("FairTen"))
-                .map(|(i, _)| FatigueAcc {
+                .filter_map(|(i, c)| {
+                    let line: usize = c.strip_prefix("FairTen")?.parse().ok()?;
+                    Some((i, *curves.get(line.checked_sub(1)?)?))
+                })
+                .map(|(i, curve)| FatigueAcc {
                     channel: i,
+                    curve,
                     rainflow: Rainflow::default(),
                     damage: 0.0,
                     cycles: 0.0,
                     histogram: vec![],
                 })
                 .collect(),
-            curve,
             range_bin,
             elevation: names.iter().position(|c| c == "WaveElev"),
             t_last: f64::NAN,
+            diverged: None,
+        }
+    }
+
+    /// Notes the first value of `row` at `t` that has diverged.
+    fn check(&mut self, t: f64, row: &[f64]) {
+        if self.diverged.is_some() {
+            return;
+        }
+        if let Some((n, v)) = self.names.iter().zip(row).find(|(_, v)| !(v.abs() <= DIVERGED)) {
+            self.diverged = Some(format!(
+                "the record diverged: {n} = {v:e} at t = {t:.2} s (beyond {DIVERGED:e}, or not finite)"
+            ));
         }
     }
 
@@ -150,9 +176,25 @@ impl Accumulator {
         }
     }
 
-    /// One output row at time `t`.
+    /// The row of a coupling step at time `t`: fatigue is counted on every step, so that the
+    /// damage does not depend on `output_dt`.
+    pub fn push_step(&mut self, t: f64, row: &[f64]) {
+        self.check(t, row);
+        if t < self.stats_from - 1e-9 || self.diverged.is_some() {
+            return;
+        }
+        let bin = self.range_bin;
+        for f in &mut self.fatigue {
+            let (d, c, h, curve) = (&mut f.damage, &mut f.cycles, &mut f.histogram, f.curve);
+            f.rainflow
+                .push(row[f.channel], &mut |cy| add_cycle(d, c, h, &curve, bin, cy));
+        }
+    }
+
+    /// One output row at time `t`: statistics and window maxima.
     pub fn push(&mut self, t: f64, row: &[f64]) {
-        if t < self.stats_from - 1e-9 {
+        self.check(t, row);
+        if t < self.stats_from - 1e-9 || self.diverged.is_some() {
             return;
         }
         let w = self.window_of(t);
@@ -166,16 +208,11 @@ impl Accumulator {
             s.push(v);
             *m = m.max(v);
         }
-        let (curve, bin) = (self.curve, self.range_bin);
-        for f in &mut self.fatigue {
-            let (d, c, h) = (&mut f.damage, &mut f.cycles, &mut f.histogram);
-            f.rainflow
-                .push(row[f.channel], &mut |cy| add_cycle(d, c, h, &curve, bin, cy));
-        }
         self.t_last = t;
     }
 
-    /// The record of a realization that ran `simulated` seconds; `reason` marks it failed.
+    /// The record of a realization that ran `simulated` seconds; `reason` (or a divergence of
+    /// its record) marks it failed.
     pub fn finish(
         mut self,
         realization: usize,
@@ -184,6 +221,7 @@ impl Accumulator {
         simulated: f64,
         reason: Option<String>,
     ) -> Record {
+        let reason = reason.or(self.diverged.take());
         let failed = reason.is_some();
         if failed {
             // A failed realization keeps its reason, not statistics of a record cut short.
@@ -201,12 +239,12 @@ impl Accumulator {
                 self.close_window();
             }
         }
-        let (curve, bin) = (self.curve, self.range_bin);
+        let bin = self.range_bin;
         let hours = record_seconds / 3600.0;
         let fatigue = std::mem::take(&mut self.fatigue)
             .into_iter()
             .map(|mut f| {
-                let (d, c, h) = (&mut f.damage, &mut f.cycles, &mut f.histogram);
+                let (d, c, h, curve) = (&mut f.damage, &mut f.cycles, &mut f.histogram, f.curve);
                 f.rainflow.finish(&mut |cy| add_cycle(d, c, h, &curve, bin, cy));
                 FatigueRecord {
                     channel: self.names[f.channel].clone(),
@@ -264,7 +302,7 @@ mod tests {
         // (50, 90] are whole (10 s itself in the first), (90, 100] is not. The channel is t
         // itself, so each window's maximum is its end.
         let names = vec!["x".to_string()];
-        let mut acc = Accumulator::new(&names, 10.0, 40.0, TnCurve::studless_chain(0.0625), 1e4);
+        let mut acc = Accumulator::new(&names, 10.0, 40.0, &[TnCurve::studless_chain(0.0625)], 1e4);
         for i in 0..=200 {
             let t = i as f64 * 0.5;
             acc.push(t, &[t]);
@@ -283,10 +321,12 @@ mod tests {
         // (DNV-OS-E301 studless chain).
         let names = vec!["FairTen1".to_string()];
         let curve = TnCurve::studless_chain(0.0625);
-        let mut acc = Accumulator::new(&names, 0.0, 3600.0, curve, 1e4);
+        let mut acc = Accumulator::new(&names, 0.0, 3600.0, &[curve], 1e4);
         for i in 0..=36_000 {
             let t = i as f64 * 0.1;
-            acc.push(t, &[9.0e5 + 3.0e5 * (2.0 * std::f64::consts::PI * t / 10.0).sin()]);
+            let row = [9.0e5 + 3.0e5 * (2.0 * std::f64::consts::PI * t / 10.0).sin()];
+            acc.push_step(t, &row);
+            acc.push(t, &row);
         }
         let r = acc.finish(0, 1, vec![], 3600.0, None);
         let s = |range: f64| range / (2.0 * std::f64::consts::PI * 0.0625f64.powi(2) / 4.0) / 1e6;

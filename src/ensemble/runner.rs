@@ -7,7 +7,7 @@ use super::plan::{Ensemble, Member};
 use super::record::{Accumulator, Record};
 use crate::drive::coupled::CoupledBatch;
 use crate::drive::factory::{self, Water};
-use crate::drive::{channels::Layout, run_loop, Driver};
+use crate::drive::{channels::Layout, run_loop, Driver, Row, Rows};
 use crate::gpu::backend::GpuOptions;
 use crate::gpu::{GpuContext, Precision};
 use crate::output::SeriesWriter;
@@ -98,16 +98,20 @@ impl Sink {
             &names,
             ens.plan.stats_from,
             ens.plan.window,
-            ens.curve,
+            &ens.curves,
             ens.plan.fatigue.range_bin,
         );
         Ok(Sink { acc, series })
     }
 
-    fn push(&mut self, t: f64, row: &[f64]) -> Result<(), Error> {
-        self.acc.push(t, row);
-        if let Some(s) = &mut self.series {
-            s.write(t, row)?;
+    /// A coupling step's row: fatigue on every one, statistics and the series on output rows.
+    fn push(&mut self, row: Row<'_>) -> Result<(), Error> {
+        self.acc.push_step(row.t, row.values);
+        if row.output {
+            self.acc.push(row.t, row.values);
+            if let Some(s) = &mut self.series {
+                s.write(row.t, row.values)?;
+            }
         }
         Ok(())
     }
@@ -129,6 +133,10 @@ fn relabel(e: Error, index: usize) -> Error {
             time,
         },
         Error::PlatformNonFinite { time, .. } => Error::PlatformNonFinite {
+            realization: index,
+            time,
+        },
+        Error::PlatformSingular { time, .. } => Error::PlatformSingular {
             realization: index,
             time,
         },
@@ -161,7 +169,7 @@ pub fn run_cpu(
     let mut batch = CoupledBatch::new(case, vec![cp], backend);
     let mut sink = Sink::new(ens, dir, m.index, keep)?;
     let mut reported = 0;
-    let failure = run_loop(&mut batch, case, &mut |_, t, row| sink.push(t, row), &mut |n| {
+    let failure = run_loop(&mut batch, case, Rows::EveryStep, &mut |r| sink.push(r), &mut |n| {
         if n % PROGRESS_EVERY == 0 {
             progress.update(n - reported, 0);
             reported = n;
@@ -207,17 +215,25 @@ pub fn run_gpu_batch(
             .collect::<Result<_, _>>()?;
         let mut reported = 0;
         let n_live = live.len();
-        let failure = run_loop(&mut batch, case, &mut |r, t, row| sinks[r].push(t, row), &mut |n| {
-            if n % PROGRESS_EVERY == 0 {
-                progress.update((n - reported) * n_live, 0);
-                reported = n;
-            }
-        })?;
+        let failure = run_loop(
+            &mut batch,
+            case,
+            Rows::EveryStep,
+            &mut |r| sinks[r.realization].push(r),
+            &mut |n| {
+                if n % PROGRESS_EVERY == 0 {
+                    progress.update((n - reported) * n_live, 0);
+                    reported = n;
+                }
+            },
+        )?;
         let simulated = batch.steps_done() as f64 * case.dt;
         match failure {
             Some(e) => {
                 let r = match &e {
-                    Error::NonFinite { realization, .. } | Error::PlatformNonFinite { realization, .. } => *realization,
+                    Error::NonFinite { realization, .. }
+                    | Error::PlatformNonFinite { realization, .. }
+                    | Error::PlatformSingular { realization, .. } => *realization,
                     _ => return Err(e),
                 };
                 // Record the failed one; rerun the rest.

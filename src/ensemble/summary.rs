@@ -236,8 +236,11 @@ pub struct FatigueStats {
     pub std_damage_per_hour: f64,
     #[serde(deserialize_with = "f64_or_nan")]
     pub max_damage_per_hour: f64,
+    /// Per year of exposure: the mean per hour times `[fatigue] hours_per_year`.
     #[serde(deserialize_with = "f64_or_nan")]
     pub mean_damage_per_year: f64,
+    /// The exposure that assumes [h per year].
+    pub hours_per_year: f64,
     pub record_hours: f64,
 }
 
@@ -254,7 +257,7 @@ pub struct Statistics {
 
 /// Statistics across the completed records (sorted by realization): the maxima of every channel
 /// with their Gumbel fits, the fatigue damage, the wave heights, and the failures.
-pub fn statistics(records: &[Record], window: f64, hs_target: Option<f64>) -> Statistics {
+pub fn statistics(records: &[Record], window: f64, hs_target: Option<f64>, hours_per_year: f64) -> Statistics {
     let done: Vec<&Record> = records.iter().filter(|r| r.completed()).collect();
     let failures: Vec<Failure> = records
         .iter()
@@ -311,7 +314,8 @@ pub fn statistics(records: &[Record], window: f64, hs_target: Option<f64>) -> St
                     mean_damage_per_hour: mean,
                     std_damage_per_hour: std,
                     max_damage_per_hour: d.iter().cloned().fold(f64::NEG_INFINITY, f64::max),
-                    mean_damage_per_year: mean * 8766.0,
+                    mean_damage_per_year: mean * hours_per_year,
+                    hours_per_year,
                     record_hours: total_hours,
                 },
             );

@@ -100,6 +100,11 @@ pub struct LineType {
     /// outside 100 to 20,000 m/s). Default true; false says the values are meant.
     #[serde(default = "default_true")]
     pub plausibility_check: bool,
+    /// Nominal diameter of the chain or rope [m], for fatigue (the T-N curve's stress is the
+    /// tension over two legs of a link of this diameter). Default: `[fatigue] nominal_diameter`,
+    /// else from the mass per length (studless chain).
+    #[serde(default)]
+    pub nominal_diameter: Option<f64>,
 }
 
 fn default_true() -> bool {

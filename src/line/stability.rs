@@ -174,6 +174,7 @@ mod tests {
             ca_normal: 1.0,
             ca_tangential: 0.0,
             plausibility_check: true,
+            nominal_diameter: None,
         };
         let g = LineGeometry {
             anchor: V3::new(853.87, 0.0, -320.0),

@@ -259,6 +259,8 @@ pub struct PlatformLoads {
     pub thrust: f64,
     /// Wall time of the Morison strip loads (the wave kinematics at the strips) [s].
     pub morison_seconds: f64,
+    /// Whether the step's linear system could not be solved (its matrix is singular).
+    pub singular: bool,
 }
 
 /// State of the platform integrator: X^n and X^{n-1} (surge, sway, heave [m]; roll, pitch, yaw
@@ -322,12 +324,18 @@ impl PlatformModel {
             + moor;
         let a = ms + cs * (h / 2.0);
         let rhs = f_all * (h * h) - (ms - cs * (h / 2.0)) * st.x_prev - (ks * (h * h) - ms * 2.0) * x;
-        let next = a.lu().solve(&rhs).unwrap_or(x);
+        // A singular M_s + h C_s / 2 (no mass or inertia in some direction) leaves no next state:
+        // NaN, which the driver reports as the platform's failure.
+        let (next, singular) = match a.lu().solve(&rhs) {
+            Some(n) => (n, false),
+            None => (Vector6::repeat(f64::NAN), true),
+        };
         (
             next,
             PlatformLoads {
                 thrust,
                 morison_seconds,
+                singular,
             },
         )
     }

@@ -43,13 +43,19 @@ pub struct FatigueSpec {
     pub a_d: f64,
     #[serde(default = "default_m")]
     pub m: f64,
-    /// Nominal chain diameter [m]. Default: from the first line's mass per length by the
-    /// studless-chain relation m = 19.9e3 d^2 kg/m (77.7 kg/m: 62.5 mm).
+    /// Nominal chain diameter [m] of every line whose type gives none (`[[line_types]]
+    /// nominal_diameter`). Default: from each line's mass per length by the studless-chain
+    /// relation m = 19.9e3 d^2 kg/m (77.7 kg/m: 62.5 mm).
     #[serde(default)]
     pub nominal_diameter: Option<f64>,
     /// Bin width of the rainflow range histograms [N]. Default 10 kN.
     #[serde(default = "default_range_bin")]
     pub range_bin: f64,
+    /// Hours a year the sea state lasts, for the damage per year [h]. Default 8766 (365.25 days:
+    /// the sea state all year round; give its share of the year from the site's scatter
+    /// diagram).
+    #[serde(default = "default_hours_per_year")]
+    pub hours_per_year: f64,
 }
 
 impl Default for FatigueSpec {
@@ -59,6 +65,7 @@ impl Default for FatigueSpec {
             m: default_m(),
             nominal_diameter: None,
             range_bin: default_range_bin(),
+            hours_per_year: default_hours_per_year(),
         }
     }
 }
@@ -71,4 +78,7 @@ fn default_m() -> f64 {
 }
 fn default_range_bin() -> f64 {
     1.0e4
+}
+fn default_hours_per_year() -> f64 {
+    8766.0
 }
