@@ -190,3 +190,96 @@ fn bad_override() {
         "past the end",
     );
 }
+
+fn lc3_text() -> String {
+    std::fs::read_to_string(root().join("cases/oc3_lc3.toml")).unwrap()
+}
+
+#[test]
+fn jonswap_peak_enhancement_must_be_positive() {
+    // gamma <= 0 made a NaN sea, then "lower simulation.dt".
+    for g in ["0", "-1.5"] {
+        let msg = error(&lc3_text(), &[&format!("waves.gamma={g}")]);
+        assert_names(&msg, "cases/bad.toml", "waves.gamma", "peak enhancement");
+    }
+}
+
+#[test]
+fn negative_wave_ramp_and_air_density() {
+    let msg = error(&lc3_text(), &["waves.ramp=-5"]);
+    assert_names(&msg, "cases/bad.toml", "waves.ramp", "ramp time");
+    let gyro = std::fs::read_to_string(root().join("cases/oc3_gyro_idling.toml")).unwrap();
+    let msg = error(&gyro, &["rotor.rho_air=-1.225"]);
+    assert_names(&msg, "cases/bad.toml", "rotor.rho_air", "air density");
+}
+
+#[test]
+fn anchor_above_the_water_names_the_flipped_sign() {
+    // z = +320 with the seabed at -320: a sign mistake, said as such.
+    let msg = error(&oc3_text(), &["lines.0.anchor=[853.87, 0.0, 320.0]"]);
+    assert_names(&msg, "cases/bad.toml", "lines[0].anchor", "above the water surface");
+    assert!(msg.contains("z = -320") && msg.contains("sign looks flipped"), "{msg}");
+}
+
+#[test]
+fn unit_mistakes_are_refused_with_the_mistake_named() {
+    // A diameter of 90 (millimetres typed as metres: wet weight -6.4e7 N/m, then "raise
+    // statics.max_time"), a mass per length in g/m, EA in kN.
+    let msg = error(&oc3_text(), &["line_types.0.diameter=90"]);
+    assert_names(&msg, "cases/bad.toml", "line_types[0].diameter", "90 mm is 0.09 m");
+    let msg = error(&oc3_text(), &["line_types.0.mass_per_length=77706.6"]);
+    assert_names(&msg, "cases/bad.toml", "line_types[0].mass_per_length", "g/m");
+    let msg = error(&oc3_text(), &["line_types.0.ea=384243"]);
+    assert_names(&msg, "cases/bad.toml", "line_types[0].ea", "kN");
+    // The case can say it means it: a 2.5 m float line of the same mass is accepted as written.
+    let sets = [
+        "line_types.0.diameter=2.5",
+        "line_types.0.mass_per_length=4000",
+        "line_types.0.plausibility_check=false",
+    ];
+    let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+    let c = Case::from_str(&oc3_text(), Path::new("cases/ok.toml"), &sets).unwrap();
+    assert_eq!(c.system.lines[0].diameter, 2.5);
+}
+
+#[test]
+fn a_platform_without_inertia_is_an_error_not_a_platform_held_still() {
+    // One point mass at the reference point, no inertia, no Morison strips and no linear damping:
+    // the rotational equations have no mass, M_s + h C_s / 2 is singular, and the run says so (it
+    // used to keep the platform where it was).
+    let mut t = drop_tables(&lc3_text(), &["[[bodies]]", "[[platform.morison]]", "[rotor]"]);
+    t.push_str("\n[[bodies]]\nname = \"point\"\nmass = 8066048.0\ncm = [0.0, 0.0, 0.0]\ninertia = [0.0, 0.0, 0.0]\n");
+    let dir = tempfile::tempdir().unwrap();
+    let sets = [
+        "simulation.duration=10".to_string(),
+        "platform.linear_damping=[0.0, 0.0, 0.0, 0.0, 0.0, 0.0]".to_string(),
+    ];
+    let case = match Case::from_str(&t, Path::new("point.toml"), &sets) {
+        Ok(c) => c,
+        Err(e) => panic!("{e}"),
+    };
+    let mut o = vfmoor::drive::RunOptions::new(dir.path(), 0.0);
+    o.backend = Some(vfmoor::backend::BackendChoice::Cpu);
+    let msg = vfmoor::drive::run(&case, &o).unwrap_err().to_string();
+    println!("{msg}");
+    assert!(
+        msg.contains("could not be solved") && msg.contains("singular") && msg.contains("fix:"),
+        "{msg}"
+    );
+}
+
+/// `text` without the tables (their header line and keys) whose header is one of `headers`.
+fn drop_tables(text: &str, headers: &[&str]) -> String {
+    let mut out = String::new();
+    let mut skipping = false;
+    for line in text.lines() {
+        if line.starts_with('[') {
+            skipping = headers.contains(&line.split('#').next().unwrap_or("").trim());
+        }
+        if !skipping {
+            out.push_str(line);
+            out.push('\n');
+        }
+    }
+    out
+}

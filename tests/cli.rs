@@ -357,3 +357,44 @@ fn ensemble_and_merge_refuse_what_they_cannot_use() {
         assert!(err.contains(key) && err.contains("fix:"), "{args:?}: {err}");
     }
 }
+
+#[test]
+fn unconverged_statics_are_said_for_coupled_runs_and_ensembles_too() {
+    // A pseudo-time limit of 0.5 s stops dynamic relaxation early: every command that starts from
+    // the static state says which line and how far it got.
+    let dir = tempfile::tempdir().unwrap();
+    let short = [
+        "--set",
+        "statics.max_time=0.5",
+        "--set",
+        "simulation.duration=1",
+        "--quiet",
+    ];
+    for cmd in [
+        vec!["run", "cases/oc3_lc1.toml", "--backend", "cpu", "--out"],
+        vec![
+            "ensemble",
+            "cases/oc3_lc3.toml",
+            "--realizations",
+            "1",
+            "--backend",
+            "cpu",
+            "--set",
+            "ensemble.stats_from=0",
+            "--out",
+        ],
+    ] {
+        let out = dir.path().join(cmd[0]);
+        let mut args = cmd.clone();
+        args.push(out.to_str().unwrap());
+        args.extend(short);
+        let (ok, _, err) = vfmoor(&args);
+        println!("{err}");
+        assert!(ok, "{err}");
+        assert!(
+            err.contains("warning: line 1: dynamic relaxation stopped") && err.contains("statics.max_time"),
+            "{}: {err}",
+            cmd[0]
+        );
+    }
+}

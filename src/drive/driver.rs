@@ -63,7 +63,7 @@ pub fn warn_unconverged(case: &Case, st: &Statics) {
     for (i, l) in st.lines.iter().enumerate() {
         if !l.converged {
             eprintln!(
-                "warning: line {}: dynamic relaxation stopped at {:.0} s pseudo time with node speed {:.2e} m/s above the tolerance {:.1e} m/s (raise statics.max_time)",
+                "warning: line {}: dynamic relaxation stopped at {:.1} s pseudo time with node speed {:.2e} m/s above the tolerance {:.1e} m/s (raise statics.max_time)",
                 i + 1, l.relaxation_time, l.residual_speed, case.statics.tolerance
             );
         }
