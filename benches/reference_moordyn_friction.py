@@ -10,8 +10,8 @@ What it does
    sync with it) and writes MoorDyn v2 input files for it into temporary folders: one chain,
    850 m, 40 segments, anchor a Fixed point at (750, 0, -200), fairlead a Coupled point at
    (0, 0, -20) in 200 m of water.
-3. Runs MoorDyn through its Python API from MoorDyn's own static equilibrium (``moordyn.Init``)
-   for 400 s: the fairlead point follows the case's prescribed surge x(t) = x0 + 8 sin(2 pi t /
+3. Runs MoorDyn through its Python API from MoorDyn's own static equilibrium (``moordyn.Init``,
+   see "Static state" below) for 400 s: the fairlead point follows the case's prescribed surge x(t) = x0 + 8 sin(2 pi t /
    100 s) (y, z fixed, no ramp), driven as compare_moordyn.py does: every coupling step
    dtC = 0.01 s ``moordyn.Step`` gets the position at the step start and the secant velocity
    (x(t + dtC) - x(t)) / dtC, so MoorDyn moves the point along the straight line between the
@@ -22,7 +22,8 @@ What it does
    (line node 0: bottom segment tension + damping + the node's half-segment weight and seabed
    force; checked against MoorDyn's .out file), and ``AnchSegTen1`` = |T + Td| of the bottom
    segment (``moordyn.GetLineNodeTen(line, 0)``), the quantity vfmoor calls AnchTen (the bottom
-   element's axial force). The t = 0 row is the static state after ``moordyn.Init``.
+   element's axial force). The t = 0 row is the static state (the forces after ``moordyn.Init``
+   of the static solve).
 4. Writes to ``tests/data``:
    * ``moordyn_friction_chain.csv``: friction 0.5 with FricDamp = 1e8 N s/m (run ``coulomb``),
      the reference: MoorDyn's friction saturated to Coulomb (mu N) at small speeds;
@@ -45,18 +46,27 @@ Coulomb's mu N. It is per NODE (FricDamp in N s/m, not per metre), and it satura
 the speed v_sat = |B_z| / FricDamp. Here a laid node carries B_z = w l = 698.1 N/m x 21.25 m =
 14.8 kN (mu N = 7.4 kN), so with the default FricDamp = 200, v_sat = 74 m/s: the laid chain,
 which moves at mm/s, feels 100 N s/m x mm/s ~ 0.1-1 N per node instead of up to 7.4 kN, i.e.
-practically no friction (the ``fricdamp200`` run is within 0.1 % of ``nofriction``). The law is
-confirmed on the binary (``checks.friction_law``): after the run, every contact node's
-seabed force from ``moordyn.GetLineNodeSeabedForce`` is compared with the formula.
+practically no friction (the ``fricdamp200`` statistics are within 0.02 % of ``nofriction``'s,
+the AnchTen1 minimum within 0.2 %; median friction force 0.05 N per contact node). The law is
+confirmed on the binary (``checks.friction_law``): every 2 s of t >= 100 s, every contact
+node's seabed force from ``moordyn.GetLineNodeSeabedForce`` is compared with the formula and
+its velocity from ``moordyn.GetLineNodeVel`` (all ~4300 samples per run agree to 1 %).
 
 To get Coulomb friction out of it FricDamp must make v_sat small against the creep of the
 nodes that should stick: a "stuck" node creeps at v = F_t / (mu FricDamp) under a net
 tangential force F_t < mu N, so the regularised law approaches stick-slip only as FricDamp grows
-(the FricDamp sweep in ``checks.fricdamp_sweep``: the anchor-tension std falls from 9.9 kN at
-FricDamp <= 1e5 to 8.5 kN at 1e6, 1.3 kN at 1e7 and ~0.6 kN at 1e8 -- see the JSON). 1e8 N s/m
-is the largest value whose explicit-RK2 stability limit (below) still allows a 400 s run in
-minutes: v_sat = 0.15 mm/s. The reference uses FricDamp = 1e8 and reports in the sweep how far
-it is from converged in FricDamp.
+(``checks.fricdamp_sweep``, t >= 100 s): the AnchTen1 std is 9.91 kN without friction and at
+FricDamp 200, 9.88 kN at 1e5, 8.50 at 1e6, 1.29 at 1e7, 0.395 at 3e7 and 0.079 kN at 1e8, and its
+mean goes from 56.13 kN to 56.09, 55.75 and 55.57 kN, i.e. to the static 55.575 kN. That is the
+Coulomb limit: mu w L_laid = 0.5 x 698 N/m x 603 m = 210 kN of friction capacity on the laid
+chain against a +-14 kN swing of the horizontal tension, so the chain sticks a short way past
+the touchdown and the anchor hardly feels the motion. FairTen1 barely depends on friction (std
+9.925 kN without, 9.958 kN at 1e8; max, min, mean within 0.03 %). At 1e8 the anchor's residual
+(std 0.079 kN, max 0.19 kN above static) is 0.35 % of AnchTen1, and 1.1 % of the contact-node
+samples are saturated at mu N (the sliding ones near the touchdown; the rest creep at a median
+1.3e-6 m/s). 1e8 N s/m (v_sat = 0.15 mm/s) is the largest value whose explicit-RK2 stability
+limit (below) still allows the 400 s run and its dtM-halved repeat in about half an hour; the
+reference uses it, and the sweep says how far it is from the limit.
 
 Time step with friction: below saturation the friction is a linear damper c = mu FricDamp on a
 node of mass m = 77.7066 kg/m x 21.25 m = 1651 kg (tangential: Cat = 0, no added mass). RK2 is
@@ -96,7 +106,8 @@ How to run
     python3 benches/reference_moordyn_friction.py --no-checks
 
 The FricDamp = 1e8 runs dominate: 2e7 (dtM = 2e-5) and 4e7 (halved) RK2 steps of a 41-node line,
-about 10 and 20 minutes on one free core; everything else takes a few minutes. ``--no-sweep``
+about 8 and 16 minutes on a free core (17 and 33 on a busy 2-core machine, with --jobs 2);
+everything else takes about 15 minutes of one core in all. ``--no-sweep``
 leaves the FricDamp sweep out, ``--no-checks`` all checks. ``--out-dir`` (default tests/data),
 ``--keep-tmp`` (keep the MoorDyn work folders), ``--verbose`` (MoorDyn console output).
 

@@ -23,6 +23,10 @@ pub struct StaticsOptions {
     pub tolerance: f64,
     /// Pseudo-time limit [s] (default 1000).
     pub max_time: f64,
+    /// Whether seabed friction acts in the relaxation (default true). Without it the static
+    /// state is the frictionless equilibrium (as MoorPy's and MoorDyn's), unique, with every
+    /// friction anchor under its node.
+    pub friction: bool,
 }
 
 impl Default for StaticsOptions {
@@ -30,6 +34,7 @@ impl Default for StaticsOptions {
         StaticsOptions {
             tolerance: 1e-5,
             max_time: 1000.0,
+            friction: true,
         }
     }
 }
@@ -191,9 +196,13 @@ pub fn solve(
             p.ea,
             p.mass_per_length,
         ));
-        let single = MooringSystem::new(vec![relaxed], sys.env, sys.seabed);
+        let mut seabed = sys.seabed;
+        if !opts.friction {
+            seabed.friction = 0.0;
+        }
+        let single = MooringSystem::new(vec![relaxed], sys.env, seabed);
         let mut st = BatchState::at_rest(&single, &x0, 1);
-        let h = AUTO_FRACTION * stable_step(&single.lines[0], &sys.seabed).limit().0;
+        let h = AUTO_FRACTION * stable_step(&single.lines[0], &seabed).limit().0;
         let (t, speed, converged) = relax_line(&single, water, &mut st, h, opts);
         if !speed.is_finite() {
             return Err(Error::Statics(format!(

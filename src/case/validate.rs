@@ -372,6 +372,7 @@ fn statics(spec: &CaseFile, file: &Path) -> Result<StaticsOptions, Error> {
     Ok(StaticsOptions {
         tolerance: st.tolerance,
         max_time: st.max_time,
+        friction: st.friction,
     })
 }
 

@@ -281,6 +281,14 @@ pub struct StaticsSpec {
     /// Pseudo-time limit [s]. Default 1000.
     #[serde(default = "default_max_time")]
     pub max_time: f64,
+    /// Whether seabed friction acts while the static state settles. Default true; false gives
+    /// the frictionless equilibrium (MoorPy's and MoorDyn's), every friction anchor unloaded.
+    #[serde(default = "default_true")]
+    pub friction: bool,
+}
+
+fn default_true() -> bool {
+    true
 }
 
 impl Default for StaticsSpec {
@@ -288,6 +296,7 @@ impl Default for StaticsSpec {
         StaticsSpec {
             tolerance: default_tol(),
             max_time: default_max_time(),
+            friction: true,
         }
     }
 }
