@@ -79,6 +79,11 @@ struct Counts {
     // (wave_components holds one sea per realization), 0 when all share sea 0
     first_realization: u32,
     sea_per_realization: u32,
+    // Morison strips per realization that strips_pass sums (0: the host sums them)
+    strips: u32,
+    _pad0: u32,
+    _pad1: u32,
+    _pad2: u32,
 }
 
 // Symmetric 3x3 matrix: diagonal (xx, yy, zz) and off-diagonal (xy, xz, yz).

@@ -314,3 +314,55 @@ fn kinematics_pass(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_w
     kin[2u * gn] = vec4<real>(w.velocity + globals.current.xyz, 0.0);
     kin[2u * gn + 1u] = vec4<real>(w.acceleration, 0.0);
 }
+
+// Per realization of the chunk, one workgroup: the sums over its platform's submerged strips of
+// their Morison forces and of their heights times them (F, G, global; CPU twin StripSums in
+// src/platform/morison.rs), with the water at each strip's rest position at the kinematics' time,
+// written to `out` after the end forces. The strips follow the element references in `refs`
+// (rest position, z relative to the seabed, and height; inertia and drag constants), the frames
+// the fairleads in `fair` (axis and O_t height, spin, velocity).
+var<workgroup> strip_f: array<vec4<real>, WG_SIZE>;
+var<workgroup> strip_g: array<vec4<real>, WG_SIZE>;
+
+@compute @workgroup_size(WG_SIZE)
+fn strips_pass(
+    @builtin(workgroup_id) wid: vec3<u32>,
+    @builtin(local_invocation_index) li: u32,
+    @builtin(num_workgroups) nwg: vec3<u32>,
+) {
+    let rl = wid.x + wid.y * nwg.x;
+    var sf = vec3<real>(0.0, 0.0, 0.0);
+    var sg = vec3<real>(0.0, 0.0, 0.0);
+    if (rl < counts.realizations) {
+        let fb = 3u * counts.line_instances + 3u * rl;
+        let frame = StripFrame(fair[fb].xyz, fair[fb + 1u].xyz, fair[fb + 2u].xyz, fair[fb].w);
+        let r = counts.first_realization + rl;
+        let base = r * counts.sea_per_realization * (counts.wave_count + 1u);
+        let s0 = counts.nodes_per_realization + counts.elems_per_realization;
+        for (var s = li; s < counts.strips; s += WG_SIZE) {
+            let a = refs[s0 + 2u * s];
+            let k = refs[s0 + 2u * s + 1u];
+            if (submerged(frame, a.w)) {
+                let pos = vec3<real>(a.x, a.y, a.z + globals.seabed_z);
+                let w = airy_at(pos, counts.wave_count, base, vec2<real>(globals.wave_dt, globals.wave_t));
+                let fi = strip_force(frame, a.w, k.x, k.y, w.velocity + globals.current.xyz, w.acceleration);
+                sf = sf + fi;
+                sg = sg + fi * a.w;
+            }
+        }
+    }
+    strip_f[li] = vec4<real>(sf, 0.0);
+    strip_g[li] = vec4<real>(sg, 0.0);
+    workgroupBarrier();
+    for (var k = WG_SIZE / 2u; k > 0u; k = k / 2u) {
+        if (li < k) {
+            strip_f[li] = strip_f[li] + strip_f[li + k];
+            strip_g[li] = strip_g[li] + strip_g[li + k];
+        }
+        workgroupBarrier();
+    }
+    if (li == 0u && rl < counts.realizations) {
+        out[2u * counts.line_instances + 2u * rl] = strip_f[0];
+        out[2u * counts.line_instances + 2u * rl + 1u] = strip_g[0];
+    }
+}

@@ -253,23 +253,31 @@ pub struct EnsembleBenchRow {
     pub backend: String,
     pub precision: String,
     pub realizations: usize,
+    /// Realization groups per GPU batch (none on the CPU).
+    pub groups: Option<usize>,
     pub simulated_seconds_each: f64,
     pub wall_seconds: f64,
     /// Simulated seconds summed over the ensemble per wall second (the ensemble's time loop).
     pub realization_seconds_per_wall_second: f64,
     /// Over the CPU row of the same size in this run.
     pub gpu_over_cpu: Option<f64>,
+    /// Where the time loop's time went ([`crate::ensemble::WallSplit`]).
+    pub split: Option<crate::ensemble::WallSplit>,
+    /// The host's platform step per realization and coupling step [us] (summed over threads).
+    pub platform_us_per_step: f64,
 }
 
-/// Runs the coupled case as an ensemble of each size on each backend (and GPU precision), side
-/// by side, through `vfmoor ensemble` itself (outputs into a scratch folder, removed after),
-/// `duration` simulated seconds per realization.
+/// Runs the coupled case as an ensemble of each size on each backend (and GPU precision and
+/// group count), side by side, through `vfmoor ensemble` itself (outputs into a scratch folder,
+/// removed after), `duration` simulated seconds per realization.
+#[allow(clippy::too_many_arguments)]
 pub fn ensemble_sweep(
     case: &std::path::Path,
     sets: &[String],
     backends: &[BackendChoice],
     precisions: &[Precision],
     sizes: &[usize],
+    groups: &[usize],
     duration: f64,
 ) -> Result<Vec<EnsembleBenchRow>, Error> {
     let mut sets = sets.to_vec();
@@ -279,29 +287,37 @@ pub fn ensemble_sweep(
     let mut rows: Vec<EnsembleBenchRow> = vec![];
     for &n in sizes {
         for &b in backends {
-            let precs: Vec<Option<Precision>> = if b == BackendChoice::Cpu {
-                vec![None]
+            let runs: Vec<(Option<Precision>, Option<usize>)> = if b == BackendChoice::Cpu {
+                vec![(None, None)]
             } else {
-                precisions.iter().map(|p| Some(*p)).collect()
+                precisions
+                    .iter()
+                    .flat_map(|p| groups.iter().map(move |g| (Some(*p), Some(*g))))
+                    .collect()
             };
-            for p in precs {
+            for (p, g) in runs {
                 let _ = std::fs::remove_dir_all(&scratch);
                 let opts = crate::ensemble::EnsembleOptions {
                     backend: Some(b),
                     precision: p,
+                    groups: g,
                     ..crate::ensemble::EnsembleOptions::new(scratch.clone(), 0, n)
                 };
                 let doc = crate::ensemble::run(case, &sets, &opts);
                 let _ = std::fs::remove_dir_all(&scratch);
                 let run = doc?.run;
+                let steps = run.simulated_seconds / crate::case::Case::load(case, &sets)?.dt;
                 rows.push(EnsembleBenchRow {
                     backend: run.backend.unwrap_or_default(),
                     precision: run.precision.unwrap_or_default(),
                     realizations: n,
+                    groups: run.groups,
                     simulated_seconds_each: duration,
                     wall_seconds: run.wall_seconds,
                     realization_seconds_per_wall_second: run.realization_seconds_per_wall_second,
                     gpu_over_cpu: None,
+                    platform_us_per_step: run.split.map(|s| 1e6 * s.platform / steps.max(1.0)).unwrap_or(0.0),
+                    split: run.split,
                 });
             }
         }
@@ -318,21 +334,76 @@ pub fn ensemble_sweep(
     Ok(rows)
 }
 
-/// The ensemble bench as a table.
+/// The ensemble bench as a table: throughput, then the time loop's split in percent of its wall
+/// time (of its core-seconds on the CPU): platform steps, records, the line backend (on the GPU:
+/// its host work, uploads and the wait for the device), and the rest.
 pub fn ensemble_table(rows: &[EnsembleBenchRow]) -> String {
     let mut s = format!(
-        "{:<34} {:>9} {:>12} {:>10} {:>22} {:>9}\n",
-        "backend", "precision", "realizations", "wall [s]", "realization-s per s", "gpu/cpu"
+        "{:<34} {:>5} {:>7} {:>6} {:>9} {:>13} {:>7} {:>9} | {:>8} {:>7} {:>6} {:>8} {:>6} {:>6} {:>6}\n",
+        "backend",
+        "prec",
+        "reals",
+        "groups",
+        "wall [s]",
+        "real-s per s",
+        "gpu/cpu",
+        "plat [us]",
+        "platform",
+        "records",
+        "lines",
+        "gpu host",
+        "upload",
+        "wait",
+        "other"
     );
     for r in rows {
+        let pct = |x: f64, of: f64| format!("{:.1}%", 100.0 * x / of.max(1e-12));
+        let (p, rec, l, h, u, w, o) = match r.split {
+            Some(sp) if r.groups.is_some() => {
+                let wall = r.wall_seconds;
+                let other = wall - sp.platform - sp.records - sp.lines;
+                (
+                    pct(sp.platform, wall),
+                    pct(sp.records, wall),
+                    pct(sp.lines, wall),
+                    pct(sp.backend_host, wall),
+                    pct(sp.upload, wall),
+                    pct(sp.device_wait, wall),
+                    pct(other, wall),
+                )
+            }
+            Some(sp) => {
+                let core = sp.platform + sp.records + sp.lines;
+                let blank = String::new;
+                (
+                    pct(sp.platform, core),
+                    pct(sp.records, core),
+                    pct(sp.lines, core),
+                    blank(),
+                    blank(),
+                    blank(),
+                    blank(),
+                )
+            }
+            None => Default::default(),
+        };
         s += &format!(
-            "{:<34} {:>9} {:>12} {:>10.2} {:>22.1} {:>9}\n",
+            "{:<34} {:>5} {:>7} {:>6} {:>9.2} {:>13.1} {:>7} {:>9.2} | {:>8} {:>7} {:>6} {:>8} {:>6} {:>6} {:>6}\n",
             r.backend,
             r.precision,
             r.realizations,
+            r.groups.map(|g| g.to_string()).unwrap_or_default(),
             r.wall_seconds,
             r.realization_seconds_per_wall_second,
-            r.gpu_over_cpu.map(|x| format!("{x:.2}")).unwrap_or_default()
+            r.gpu_over_cpu.map(|x| format!("{x:.2}")).unwrap_or_default(),
+            r.platform_us_per_step,
+            p,
+            rec,
+            l,
+            h,
+            u,
+            w,
+            o
         );
     }
     s

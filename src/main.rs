@@ -99,6 +99,10 @@ enum Cmd {
         /// Realizations per GPU batch (default: the case's `ensemble.batch`, else up to 4096).
         #[arg(long)]
         batch: Option<usize>,
+        /// Groups per GPU batch: the host steps one group's platforms while the GPU steps
+        /// another's lines (default 2).
+        #[arg(long)]
+        groups: Option<usize>,
         #[arg(long = "set", value_name = "KEY=VALUE")]
         sets: Vec<String>,
         /// No progress bar.
@@ -173,6 +177,10 @@ enum Cmd {
         /// seconds per realization.
         #[arg(long)]
         ensemble: bool,
+        /// With --ensemble: comma-separated realization groups per GPU batch to compare (the
+        /// host and the GPU overlap between groups).
+        #[arg(long, default_value = "2", value_delimiter = ',')]
+        groups: Vec<usize>,
         #[arg(long = "set", value_name = "KEY=VALUE")]
         sets: Vec<String>,
     },
@@ -330,6 +338,7 @@ fn real_main() -> Result<()> {
             keep_series,
             resume,
             batch,
+            groups,
             sets,
             quiet,
         } => {
@@ -340,6 +349,7 @@ fn real_main() -> Result<()> {
                 resume,
                 progress: !quiet,
                 batch,
+                groups,
                 ..vfmoor::ensemble::EnsembleOptions::new(out.clone(), first, realizations)
             };
             let doc = vfmoor::ensemble::run(&case, &sets, &opts)?;
@@ -375,6 +385,7 @@ fn real_main() -> Result<()> {
             kernel,
             json,
             ensemble,
+            groups,
             sets,
         } => {
             if ensemble {
@@ -383,7 +394,15 @@ fn real_main() -> Result<()> {
                 } else {
                     case
                 };
-                let rows = vfmoor::bench::ensemble_sweep(&case, &sets, &backend, &precision, &realizations, duration)?;
+                let rows = vfmoor::bench::ensemble_sweep(
+                    &case,
+                    &sets,
+                    &backend,
+                    &precision,
+                    &realizations,
+                    &groups,
+                    duration,
+                )?;
                 if json {
                     println!("{}", serde_json::to_string_pretty(&rows)?);
                 } else {

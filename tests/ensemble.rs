@@ -143,6 +143,37 @@ fn the_gpu_batch_gives_each_realization_its_cpu_statistics() {
 }
 
 #[test]
+fn the_gpu_groups_do_not_change_the_realizations() {
+    // A batch stepped as one group or as three (the host stepping one group's platforms while
+    // the device steps another's lines) gives every realization bit for bit the same record:
+    // each realization's arithmetic does not depend on which group or chunk holds it.
+    let Some(ctx) = gpu() else { return };
+    let tmp = tempfile::tempdir().unwrap();
+    let sets: Vec<String> = ["simulation.duration=30", "ensemble.stats_from=10", "ensemble.window=10"]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    let prec = if ctx.adapter.shader_f64 { Precision::F64 } else { Precision::F32 };
+    let mut records = vec![];
+    for groups in [1, 3] {
+        let dir = tmp.path().join(format!("groups_{groups}"));
+        let mut o = opts(&dir, 0, 5);
+        o.backend = Some(BackendChoice::Gpu);
+        o.precision = Some(prec);
+        o.groups = Some(groups);
+        let doc = run(&lc3(), &sets, &o).unwrap();
+        assert_eq!(doc.run.groups, Some(groups));
+        let split = doc.run.split.expect("the time loop's split");
+        assert!(split.platform > 0.0 && split.lines > 0.0 && split.device_wait > 0.0, "{split:?}");
+        records.push(read_records(&dir).unwrap());
+    }
+    assert_eq!(records[0].len(), 5);
+    for (a, b) in records[0].iter().zip(&records[1]) {
+        assert_eq!(a.channels, b.channels, "realization {}", a.realization);
+    }
+}
+
+#[test]
 fn shards_merge_into_the_single_run_and_a_killed_run_resumes_to_it() {
     // 300 s realizations, so that the one-thread run killed below is caught between records.
     let tmp = tempfile::tempdir().unwrap();
@@ -306,7 +337,7 @@ fn three_hour_jonswap_realizations_are_gaussian_seas_of_the_spectrum() {
     let dt = 0.25;
     let (mut hs, mut tz, mut above, mut kurt, mut kurt_th) = (vec![], vec![], vec![], vec![], vec![]);
     for i in 0..12 {
-        let m = ens.member(i).unwrap();
+        let m = ens.member(i, true).unwrap();
         let w = &m.coupled.waves;
         let mut acc = Accumulator::new(&names, 20.0, 10800.0, &[TnCurve::studless_chain(0.0625)], 1e4);
         let mut eta = vec![];

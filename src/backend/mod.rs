@@ -5,6 +5,7 @@ pub mod cpu;
 
 use crate::line::kernel::EndForces;
 use crate::line::MooringSystem;
+use crate::platform::morison::{StripFrame, StripSums};
 use crate::vec3::V3;
 use serde::{Deserialize, Serialize};
 
@@ -35,6 +36,64 @@ pub trait LineBackend: Send {
 
     /// Steps on the calling thread only (for ensembles spread over the cores by realization).
     fn set_serial(&mut self) {}
+
+    /// The groups of realizations (consecutive ranges covering all of them) the backend can
+    /// step apart: the driver steps one group's platforms while another's lines run, through
+    /// [`LineBackend::submit`] and [`LineBackend::complete`]. Default: one group.
+    #[allow(clippy::single_range_in_vec_init)]
+    fn groups(&self) -> Vec<std::ops::Range<usize>> {
+        vec![0..self.realizations()]
+    }
+
+    /// Starts group `g`'s step as [`LineBackend::step`] would take it (the fairlead slices cover
+    /// every realization; the group's are used). Default (one group): the whole step.
+    fn submit(&mut self, g: usize, t0: f64, fair_from: &[V3], fair_to: &[V3]) -> Result<(), crate::Error> {
+        debug_assert_eq!(g, 0);
+        self.step(t0, fair_from, fair_to)
+    }
+
+    /// Waits for group `g`'s step and takes its end forces. Default: done at submission.
+    fn complete(&mut self, _g: usize) -> Result<(), crate::Error> {
+        Ok(())
+    }
+
+    /// The platforms' strip frames at the end of the coming step for realizations `first..`,
+    /// one each, so that a backend built with strips (the GPU's `GpuOptions::strips`) sums
+    /// their Morison loads there with the line nodes' kinematics. Others ignore them.
+    fn set_strip_frames(&mut self, _first: usize, _frames: &[StripFrame]) {}
+
+    /// Sums the strips at the frames just set, at time `t` and the current state (fairleads at
+    /// `fair`), without stepping: the initial state's, so that the first platform step needs no
+    /// host sum either. A no-op where the backend sums no strips.
+    fn sum_strips_now(&mut self, _t: f64, _fair: &[V3]) -> Result<(), crate::Error> {
+        Ok(())
+    }
+
+    /// The strip sums per realization at the end of the last step, and that time; `None` where
+    /// the backend sums no strips (the caller sums them itself).
+    fn strip_sums(&self) -> Option<(f64, &[StripSums])> {
+        None
+    }
+
+    /// The time a device backend spent per phase; `None` for the CPU.
+    fn device_timings(&self) -> Option<DeviceTimings> {
+        None
+    }
+}
+
+/// Wall time a device backend spent per phase [s], summed over coupling steps.
+#[derive(Clone, Copy, Debug, Default, Serialize)]
+pub struct DeviceTimings {
+    pub steps: u64,
+    /// Host-side preparation (fairlead displacements, strip frames, decoding forces).
+    pub host: f64,
+    /// `write_buffer` of fairleads and globals.
+    pub upload: f64,
+    /// Recording and submitting the stepping, and waiting for it (with the readback, unless
+    /// profiling: then apart).
+    pub gpu: f64,
+    /// With profiling: copy to the staging buffer, map and read.
+    pub readback: f64,
 }
 
 /// Which line backend runs a case (`simulation.backend`, `--backend`).

@@ -94,7 +94,9 @@ impl Case {
     /// The floating system of a realization: this case's, with the wave seed `seed` and the
     /// drawn `inputs` applied. The same function resolves `vfmoor run --set waves.seed=SEED`
     /// (with the drawn inputs as `--set`s), so the two give the same realization.
-    pub fn realization(&self, seed: u64, inputs: &[Input]) -> Result<Coupled, Error> {
+    /// `strip_tables`: precompute the sea at the strips for the host's platform step (a GPU
+    /// batch sums it on the device and needs no tables: about 350 KB a realization for LC3).
+    pub fn realization(&self, seed: u64, inputs: &[Input], strip_tables: bool) -> Result<Coupled, Error> {
         let mut spec = self.spec.clone();
         if let Some(w) = spec.waves.as_mut() {
             w.seed = seed;
@@ -103,7 +105,7 @@ impl Case {
             ensemble::apply_input(&mut spec, &x.key, x.value);
         }
         let waves = sea::sea(&spec, &self.system.env, &self.path)?;
-        platform::resolve_coupled(&spec, &self.system.env, &self.path, waves)?.ok_or_else(|| {
+        platform::resolve_coupled(&spec, &self.system.env, &self.path, waves, strip_tables)?.ok_or_else(|| {
             Error::input(
                 &self.path,
                 "platform",

@@ -13,12 +13,14 @@ use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 use std::path::Path;
 
 /// The platform in `waves` (the case's sea, [`super::sea::sea`]), or `None` for a case without
-/// `[platform]`.
+/// `[platform]`. `strip_tables`: precompute the sea at the strips for the host
+/// ([`PlatformModel::cache_strip_waves`]; not needed where a GPU backend sums it).
 pub fn resolve_coupled(
     spec: &CaseFile,
     env: &Environment,
     file: &Path,
     waves: Waves,
+    strip_tables: bool,
 ) -> Result<Option<Coupled>, Error> {
     let Some(p) = &spec.platform else { return Ok(None) };
     let comps = bodies(spec, file)?;
@@ -54,7 +56,9 @@ pub fn resolve_coupled(
         wave_kinematics: p.wave_kinematics,
         strip_waves: None,
     };
-    model.cache_strip_waves(&waves);
+    if strip_tables {
+        model.cache_strip_waves(&waves);
+    }
     let i = &spec.initial;
     Ok(Some(Coupled {
         model,

@@ -46,7 +46,7 @@ pub fn validate(spec: CaseFile, file: &Path) -> Result<Case, Error> {
     let mooring = choose_mooring_step(&system, sim, file, &mut notes)?;
     let statics = statics(&spec, file)?;
     let sea = sea::sea(&spec, &env, file)?;
-    let coupled = resolve_coupled(&spec, &env, file, sea.clone())?;
+    let coupled = resolve_coupled(&spec, &env, file, sea.clone(), true)?;
     validate_ensemble(&spec, file)?;
     check_vary_targets(&spec, file)?;
     if coupled.is_some() && spec.motion.is_some() {

@@ -9,10 +9,12 @@ use crate::backend::LineBackend;
 use crate::case::{Case, Coupled};
 use crate::line::kernel::EndForces;
 use crate::motion::Pose;
-use crate::platform::model::PlatformState;
+use crate::platform::model::{PlatformModel, PlatformState};
+use crate::platform::morison::StripFrame;
 use crate::vec3::V3;
 use crate::Error;
 use nalgebra::Vector6;
+use std::ops::Range;
 use std::time::Instant;
 
 /// Mooring load on the platform [N, N m], global frame, about the reference point at `origin`.
@@ -63,6 +65,13 @@ pub struct CoupledBatch<'a> {
     thrust: Vec<f64>,
     singular: Vec<bool>,
     morison_seconds: Vec<f64>,
+    /// Whether the backend sums the strips (it was given their constants), and their frames.
+    wants_frames: bool,
+    frames: Vec<StripFrame>,
+    /// The backend's groups of realizations.
+    groups: Vec<Range<usize>>,
+    /// A failure of the backend while starting, reported by the first step.
+    start_error: Option<Error>,
     pub steps_done: usize,
     pub timings: CoupledTimings,
 }
@@ -98,9 +107,25 @@ impl<'a> CoupledBatch<'a> {
             thrust: vec![0.0; r],
             singular: vec![false; r],
             morison_seconds: vec![0.0; r],
+            wants_frames: false,
+            frames: vec![StripFrame::default(); r],
+            groups: vec![],
+            start_error: None,
             steps_done: 0,
             timings: CoupledTimings::default(),
         };
+        b.wants_frames = b.backend.strip_sums().is_some();
+        b.groups = b.backend.groups();
+        if b.wants_frames {
+            // The initial state's strips summed by the backend too (at rest: X^{-1} = X^0).
+            for (f, st) in b.frames.iter_mut().zip(&b.states) {
+                *f = PlatformModel::strip_frame(&st.x, &st.x_prev, case.dt);
+            }
+            b.backend.set_strip_frames(0, &b.frames);
+            if let Err(e) = b.backend.sum_strips_now(0.0, &b.from) {
+                b.start_error = Some(e);
+            }
+        }
         b.mooring_loads();
         b
     }
@@ -114,38 +139,95 @@ impl<'a> CoupledBatch<'a> {
         }
     }
 
-    /// The platform steps of every realization into their own slots (nothing allocated per
+    /// The platform steps of realizations `range` into their own slots (nothing allocated per
     /// step), in parallel when there are several.
-    fn step_platforms(&mut self, t0: f64) {
+    fn step_platforms(&mut self, t0: f64, range: Range<usize>) {
         let case = self.case;
         let (seas, states, moor) = (&self.seas, &self.states, &self.moor);
-        type Slots<'s> = (((&'s mut Vector6<f64>, &'s mut f64), &'s mut bool), &'s mut f64);
-        let step_one = |(r, (((next, thrust), singular), ms)): (usize, Slots<'_>)| {
+        // The strip sums, where the line backend summed them for this time.
+        let given = self
+            .backend
+            .strip_sums()
+            .and_then(|(t, s)| ((t - t0).abs() <= 1e-9 * t0.abs().max(1.0)).then_some(s));
+        type Slots<'s> = (
+            (((&'s mut Vector6<f64>, &'s mut f64), &'s mut bool), &'s mut f64),
+            &'s mut StripFrame,
+        );
+        let (first, wants_frames) = (range.start, self.wants_frames);
+        let step_one = |(i, ((((next, thrust), singular), ms), frame)): (usize, Slots<'_>)| {
+            let r = first + i;
             let cp = seas[r];
-            let (x, loads) = cp.model.step(&states[r], case.dt, t0, &cp.waves, &moor[r]);
+            let sums = given.map(|s| &s[r]);
+            let (x, loads) = cp.model.step(&states[r], case.dt, t0, &cp.waves, &moor[r], sums);
+            if wants_frames {
+                // Where the backend sums this platform's strips for the next step.
+                *frame = PlatformModel::strip_frame(&x, &states[r].x, case.dt);
+            }
             *next = x;
             *thrust = loads.thrust;
             *singular = loads.singular;
             *ms += loads.morison_seconds;
         };
-        if seas.len() > 1 {
+        let (next, thrust) = (&mut self.next[range.clone()], &mut self.thrust[range.clone()]);
+        let (singular, ms) = (
+            &mut self.singular[range.clone()],
+            &mut self.morison_seconds[range.clone()],
+        );
+        let frames = &mut self.frames[range.clone()];
+        if range.len() > 1 {
             use rayon::prelude::*;
-            self.next
-                .par_iter_mut()
-                .zip(self.thrust.par_iter_mut())
-                .zip(self.singular.par_iter_mut())
-                .zip(self.morison_seconds.par_iter_mut())
+            next.par_iter_mut()
+                .zip(thrust.par_iter_mut())
+                .zip(singular.par_iter_mut())
+                .zip(ms.par_iter_mut())
+                .zip(frames.par_iter_mut())
                 .enumerate()
                 .for_each(step_one);
         } else {
-            self.next
-                .iter_mut()
-                .zip(self.thrust.iter_mut())
-                .zip(self.singular.iter_mut())
-                .zip(self.morison_seconds.iter_mut())
+            next.iter_mut()
+                .zip(thrust.iter_mut())
+                .zip(singular.iter_mut())
+                .zip(ms.iter_mut())
+                .zip(frames.iter_mut())
                 .enumerate()
                 .for_each(step_one);
         }
+    }
+
+    /// Group `range`'s platforms to t_{n+1}, their fairleads and strip frames there, and the
+    /// start of its lines' step (group `g` of the backend).
+    fn start_group(&mut self, g: usize, range: Range<usize>, t0: f64) -> Result<(), Error> {
+        let case = self.case;
+        let n_lines = case.system.lines.len();
+        let t1 = t0 + case.dt;
+        let tp = Instant::now();
+        self.step_platforms(t0, range.clone());
+        self.timings.platform += tp.elapsed().as_secs_f64();
+        if let Some(i) = self.singular[range.clone()].iter().position(|s| *s) {
+            return Err(Error::PlatformSingular {
+                realization: range.start + i,
+                time: t1,
+            });
+        }
+        for (i, next) in self.next[range.clone()].iter().enumerate() {
+            if !next.iter().all(|v| v.is_finite()) {
+                return Err(Error::PlatformNonFinite {
+                    realization: range.start + i,
+                    time: t1,
+                });
+            }
+        }
+        let to = &mut self.to[range.start * n_lines..range.end * n_lines];
+        for (next, to) in self.next[range.clone()].iter().zip(to.chunks_mut(n_lines)) {
+            fairleads(case, &pose(next), to);
+        }
+        if self.wants_frames {
+            self.backend.set_strip_frames(range.start, &self.frames[range.clone()]);
+        }
+        let tm = Instant::now();
+        self.backend.submit(g, t0, &self.from, &self.to)?;
+        self.timings.mooring += tm.elapsed().as_secs_f64();
+        Ok(())
     }
 }
 
@@ -166,37 +248,23 @@ impl Driver for CoupledBatch<'_> {
         self.backend.as_ref()
     }
 
-    /// One coupling step of every realization. On a non-finite platform or line, the error names
-    /// the realization.
+    /// One coupling step of every realization, group by group: each group's platforms step and
+    /// its lines start while the groups before it run on the backend; then every group
+    /// completes. On a non-finite platform or line, the error names the realization.
     fn step(&mut self) -> Result<(), Error> {
-        let case = self.case;
-        let n_lines = case.system.lines.len();
-        let t0 = self.steps_done as f64 * case.dt;
-        let t1 = t0 + case.dt;
-        let tp = Instant::now();
-        self.step_platforms(t0);
-        self.timings.platform += tp.elapsed().as_secs_f64();
+        if let Some(e) = self.start_error.take() {
+            return Err(e);
+        }
+        let t0 = self.steps_done as f64 * self.case.dt;
+        for (g, range) in self.groups.clone().into_iter().enumerate() {
+            self.start_group(g, range, t0)?;
+        }
+        for g in 0..self.groups.len() {
+            let tm = Instant::now();
+            self.backend.complete(g)?;
+            self.timings.mooring += tm.elapsed().as_secs_f64();
+        }
         self.timings.platform_morison = self.morison_seconds.iter().sum();
-        if let Some(r) = self.singular.iter().position(|s| *s) {
-            return Err(Error::PlatformSingular {
-                realization: r,
-                time: t1,
-            });
-        }
-        for (r, next) in self.next.iter().enumerate() {
-            if !next.iter().all(|v| v.is_finite()) {
-                return Err(Error::PlatformNonFinite {
-                    realization: r,
-                    time: t1,
-                });
-            }
-        }
-        for (next, to) in self.next.iter().zip(self.to.chunks_mut(n_lines)) {
-            fairleads(case, &pose(next), to);
-        }
-        let tm = Instant::now();
-        self.backend.step(t0, &self.from, &self.to)?;
-        self.timings.mooring += tm.elapsed().as_secs_f64();
         for (st, next) in self.states.iter_mut().zip(&self.next) {
             st.x_prev = st.x;
             st.x = *next;

@@ -223,9 +223,15 @@ pub fn gpu_backend(
         }
     };
     let state = BatchState::resting(&case.system, &st.positions, &st.anchors, realizations);
+    // A coupled case's undisplaced strips in waves are summed on the device with the line nodes.
+    let strips = match &case.coupled {
+        Some(cp) if water.waves_on() => cp.model.strip_consts().unwrap_or_default(),
+        _ => Vec::new(),
+    };
     let opts = GpuOptions {
         undisplaced_kinematics: case.kinematics() == KinematicsRefresh::Undisplaced,
         parabolic_fairleads: case.parabolic_fairleads(),
+        strips,
         ..opts
     };
     GpuBackend::new(

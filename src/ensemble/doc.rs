@@ -11,6 +11,37 @@ use crate::Error;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
+/// Where an ensemble's time loop spent its time [s]: the platforms' steps, the records
+/// (statistics, rainflow counts, series files) and the line backend (`lines`). On the GPU the
+/// backend's time is split into its host work (fairlead paths, strip frames, decoding), the
+/// uploads and the wait for the device (stepping and readback, the host idle); the loop's wall
+/// time less all of them is the driver's own bookkeeping. On the CPU the parts are summed over
+/// the threads (core-seconds) and the lines' part is their stepping.
+#[derive(Clone, Copy, Debug, Default, Serialize, Deserialize, PartialEq)]
+pub struct WallSplit {
+    pub platform: f64,
+    pub records: f64,
+    pub lines: f64,
+    #[serde(default)]
+    pub backend_host: f64,
+    #[serde(default)]
+    pub upload: f64,
+    #[serde(default)]
+    pub device_wait: f64,
+}
+
+impl WallSplit {
+    /// The sums of two splits.
+    pub fn add(&mut self, o: &WallSplit) {
+        self.platform += o.platform;
+        self.records += o.records;
+        self.lines += o.lines;
+        self.backend_host += o.backend_host;
+        self.upload += o.upload;
+        self.device_wait += o.device_wait;
+    }
+}
+
 /// How an ensemble's outputs were made: one run, or a merge of shards.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 pub struct EnsembleRun {
@@ -40,6 +71,12 @@ pub struct EnsembleRun {
     pub realization_seconds_per_wall_second: f64,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub total_wall_seconds: Option<f64>,
+    /// Where the time loop's time went (a run, not a merge).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub split: Option<WallSplit>,
+    /// Realization groups per GPU batch (host and device overlapped between them).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub groups: Option<usize>,
 }
 
 /// `ensemble.json`.

@@ -124,6 +124,8 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<EnsembleDoc, Error> {
         simulated_seconds: simulated,
         realization_seconds_per_wall_second: simulated / walls.max(1e-12),
         total_wall_seconds: None,
+        split: None,
+        groups: None,
     };
     write_outputs(out, &plan, &recs, run)
 }

@@ -21,7 +21,7 @@ pub mod run;
 pub mod runner;
 pub mod summary;
 
-pub use doc::{EnsembleDoc, EnsembleRun};
+pub use doc::{EnsembleDoc, EnsembleRun, WallSplit};
 pub use merge::{merge, read_records};
 pub use plan::{draw_inputs, realization_seed, Ensemble, Member, Plan};
-pub use run::{run, EnsembleOptions};
+pub use run::{run, EnsembleOptions, DEFAULT_GROUPS};

@@ -190,11 +190,12 @@ impl Ensemble {
     }
 
     /// Realization `i`: its wave seed, drawn inputs, and its platform in its own sea, from
-    /// [`Case::realization`] (which `vfmoor run --set waves.seed=SEED` replays).
-    pub fn member(&self, i: usize) -> Result<Member, Error> {
+    /// [`Case::realization`] (which `vfmoor run --set waves.seed=SEED` replays); with the host's
+    /// strip tables where `strip_tables` (the CPU path; a GPU batch sums the strips itself).
+    pub fn member(&self, i: usize, strip_tables: bool) -> Result<Member, Error> {
         let seed = realization_seed(self.plan.base_seed, i);
         let inputs = draw_inputs(&self.plan.vary, seed);
-        let coupled = self.base.realization(seed, &inputs)?;
+        let coupled = self.base.realization(seed, &inputs, strip_tables)?;
         Ok(Member {
             index: i,
             seed,

@@ -1,7 +1,7 @@
 //! `vfmoor ensemble`: realizations first..first + count of a case, on the CPU cores or in GPU
 //! batches, into a folder that `--resume` can continue.
 
-use super::doc::{write_outputs, EnsembleDoc, EnsembleRun};
+use super::doc::{write_outputs, EnsembleDoc, EnsembleRun, WallSplit};
 use super::files::{read_json, write_json};
 use super::merge::read_records;
 use super::plan::{Ensemble, Plan};
@@ -32,7 +32,14 @@ pub struct EnsembleOptions {
     pub progress: bool,
     /// Realizations per GPU batch (default: the case's `ensemble.batch`, else up to 4096).
     pub batch: Option<usize>,
+    /// Groups per GPU batch, the host stepping one group's platforms while the device steps
+    /// another's lines (default [`DEFAULT_GROUPS`]).
+    pub groups: Option<usize>,
 }
+
+/// Groups per GPU batch by default: two, so that the host's platform steps of one half overlap
+/// the device's line steps of the other.
+pub const DEFAULT_GROUPS: usize = 2;
 
 impl EnsembleOptions {
     /// Realizations `first..first + count` into `out_dir` on the case's backend, no kept series,
@@ -48,6 +55,7 @@ impl EnsembleOptions {
             resume: false,
             progress: false,
             batch: None,
+            groups: None,
         }
     }
 }
@@ -111,6 +119,8 @@ pub fn run(path: &Path, sets: &[String], opts: &EnsembleOptions) -> Result<Ensem
     let progress = runner::Progress::new(opts.progress, pending.len(), case.coupling_steps(), case.dt);
     let t_loop = Instant::now();
     let keep = &opts.keep_series;
+    let split = std::sync::Mutex::new(WallSplit::default());
+    let groups = opts.groups.unwrap_or(DEFAULT_GROUPS).max(1);
     let backend = match &target {
         Target::Cpu { note } => {
             if let Some(n) = note {
@@ -120,8 +130,8 @@ pub fn run(path: &Path, sets: &[String], opts: &EnsembleOptions) -> Result<Ensem
             pending
                 .par_iter()
                 .map(|&i| {
-                    let m = ens.member(i)?;
-                    runner::run_cpu(&ens, &m, &st, dir, keep.contains(&i), &progress)
+                    let m = ens.member(i, true)?;
+                    runner::run_cpu(&ens, &m, &st, dir, keep.contains(&i), &progress, &split)
                 })
                 .collect::<Result<Vec<_>, _>>()?;
             format!("cpu f64, {} threads", rayon::current_num_threads())
@@ -129,8 +139,16 @@ pub fn run(path: &Path, sets: &[String], opts: &EnsembleOptions) -> Result<Ensem
         Target::Gpu { ctx, precision } => {
             let cap = opts.batch.or(case.spec.ensemble.batch).unwrap_or(4096).max(1);
             for chunk in pending.chunks(cap) {
-                let members = chunk.iter().map(|&i| ens.member(i)).collect::<Result<Vec<_>, _>>()?;
-                runner::run_gpu_batch(&ens, &members, &st, ctx, *precision, dir, keep, &progress)?;
+                // The device sums the sea at the strips (GpuOptions::probes): no host tables.
+                let members = chunk
+                    .iter()
+                    .map(|&i| ens.member(i, false))
+                    .collect::<Result<Vec<_>, _>>()?;
+                let mut s = WallSplit::default();
+                runner::run_gpu_batch(
+                    &ens, &members, &st, ctx, *precision, groups, dir, keep, &progress, &mut s,
+                )?;
+                split.lock().map(|mut t| t.add(&s)).ok();
             }
             format!("gpu {precision}, batches of up to {cap}")
         }
@@ -160,6 +178,8 @@ pub fn run(path: &Path, sets: &[String], opts: &EnsembleOptions) -> Result<Ensem
         simulated_seconds: simulated,
         realization_seconds_per_wall_second: simulated / wall.max(1e-12),
         total_wall_seconds: Some(t_total.elapsed().as_secs_f64()),
+        split: split.into_inner().ok(),
+        groups: matches!(target, Target::Gpu { .. }).then_some(groups),
     };
     write_outputs(dir, &plan, &records, run)
 }

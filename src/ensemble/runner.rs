@@ -2,6 +2,7 @@
 //! going into the realization's streaming statistics (and its series file when kept), each
 //! finished realization leaving its record on disk.
 
+use super::doc::WallSplit;
 use super::files::{record_path, series_dir, write_json};
 use super::plan::{Ensemble, Member};
 use super::record::{Accumulator, Record};
@@ -161,6 +162,7 @@ pub fn run_cpu(
     dir: &Path,
     keep: bool,
     progress: &Progress,
+    split: &std::sync::Mutex<WallSplit>,
 ) -> Result<Record, Error> {
     let case = &ens.base;
     let cp = &m.coupled;
@@ -169,12 +171,33 @@ pub fn run_cpu(
     let mut batch = CoupledBatch::new(case, vec![cp], backend);
     let mut sink = Sink::new(ens, dir, m.index, keep)?;
     let mut reported = 0;
-    let failure = run_loop(&mut batch, case, Rows::EveryStep, &mut |r| sink.push(r), &mut |n| {
-        if n % PROGRESS_EVERY == 0 {
-            progress.update(n - reported, 0);
-            reported = n;
-        }
-    })?;
+    let mut records = 0.0;
+    let failure = run_loop(
+        &mut batch,
+        case,
+        Rows::EveryStep,
+        &mut |r| {
+            let t = Instant::now();
+            let pushed = sink.push(r);
+            records += t.elapsed().as_secs_f64();
+            pushed
+        },
+        &mut |n| {
+            if n % PROGRESS_EVERY == 0 {
+                progress.update(n - reported, 0);
+                reported = n;
+            }
+        },
+    )?;
+    let t = batch.timings;
+    if let Ok(mut s) = split.lock() {
+        s.add(&WallSplit {
+            platform: t.platform,
+            records,
+            lines: t.mooring,
+            ..Default::default()
+        });
+    }
     let reason = failure.map(|e| relabel(e, m.index).to_string());
     let rec = sink.finish(m, batch.steps_done() as f64 * case.dt, reason, &backend_name(None));
     write_json(&record_path(dir, m.index), &rec)?;
@@ -192,9 +215,11 @@ pub fn run_gpu_batch(
     st: &Statics,
     ctx: &Arc<GpuContext>,
     precision: Precision,
+    groups: usize,
     dir: &Path,
     keep: &[usize],
     progress: &Progress,
+    split: &mut WallSplit,
 ) -> Result<Vec<Record>, Error> {
     let case = &ens.base;
     let name = backend_name(Some(precision));
@@ -205,6 +230,7 @@ pub fn run_gpu_batch(
         let seas: Vec<&Waves> = live.iter().map(|m| &m.coupled.waves).collect();
         let opts = GpuOptions {
             precision,
+            groups,
             ..Default::default()
         };
         let backend = factory::gpu_backend(case, st, live.len(), Water::Each(&seas), ctx.clone(), opts)?;
@@ -215,11 +241,17 @@ pub fn run_gpu_batch(
             .collect::<Result<_, _>>()?;
         let mut reported = 0;
         let n_live = live.len();
+        let mut records = 0.0;
         let failure = run_loop(
             &mut batch,
             case,
             Rows::EveryStep,
-            &mut |r| sinks[r.realization].push(r),
+            &mut |r| {
+                let t = Instant::now();
+                let pushed = sinks[r.realization].push(r);
+                records += t.elapsed().as_secs_f64();
+                pushed
+            },
             &mut |n| {
                 if n % PROGRESS_EVERY == 0 {
                     progress.update((n - reported) * n_live, 0);
@@ -227,6 +259,15 @@ pub fn run_gpu_batch(
                 }
             },
         )?;
+        let (t, d) = (batch.timings, batch.backend.device_timings().unwrap_or_default());
+        split.add(&WallSplit {
+            platform: t.platform,
+            records,
+            lines: t.mooring,
+            backend_host: d.host,
+            upload: d.upload,
+            device_wait: d.gpu + d.readback,
+        });
         let simulated = batch.steps_done() as f64 * case.dt;
         match failure {
             Some(e) => {

@@ -9,11 +9,12 @@ use super::layout::{self, GlobalValues};
 use super::pipelines::Pipelines;
 use super::precision::Precision;
 use super::shaders;
-use crate::backend::LineBackend;
+use crate::backend::{DeviceTimings, LineBackend};
 use crate::line::kernel::EndForces;
 use crate::line::state::BatchState;
 use crate::line::MooringSystem;
 use crate::physics::internal_force::StrainMeasure;
+use crate::platform::morison::{StripConst, StripFrame, StripSums};
 use crate::vec3::V3;
 use crate::waves::Waves;
 use crate::Error;
@@ -30,7 +31,7 @@ pub enum Kernel {
 }
 
 /// Options of a [`GpuBackend`].
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub struct GpuOptions {
     pub precision: Precision,
     /// Kernel; `None` picks [`Kernel::Workgroup`] for small batches whose lines fit it
@@ -38,6 +39,10 @@ pub struct GpuOptions {
     pub kernel: Option<Kernel>,
     /// Cap on realizations per chunk (default: as many as the binding limit allows).
     pub max_realizations_per_chunk: Option<usize>,
+    /// Groups of chunks the driver can step apart, so that the host steps one group's
+    /// platforms while the device steps another's lines ([`LineBackend::groups`]; default 1; at
+    /// most one per realization).
+    pub groups: usize,
     /// Wait for the GPU between stepping and readback, to time them apart (one more wait per step).
     pub profile: bool,
     /// Take the wave kinematics at each node's static position (`simulation.kinematics =
@@ -45,6 +50,10 @@ pub struct GpuOptions {
     pub undisplaced_kinematics: bool,
     /// Fairleads on the parabola through t_{n-1}, t_n, t_{n+1} instead of the straight line.
     pub parabolic_fairleads: bool,
+    /// The platform's Morison strips (undisplaced kinematics), summed per realization on the
+    /// device at the end of every coupling step, at the frames the driver sets
+    /// ([`LineBackend::set_strip_frames`], [`LineBackend::strip_sums`]), instead of on the host.
+    pub strips: Vec<StripConst>,
 }
 
 impl Default for GpuOptions {
@@ -53,26 +62,17 @@ impl Default for GpuOptions {
             precision: Precision::F64,
             kernel: None,
             max_realizations_per_chunk: None,
+            groups: 1,
             profile: false,
             undisplaced_kinematics: false,
             parabolic_fairleads: false,
+            strips: Vec::new(),
         }
     }
 }
 
 /// Wall time spent per phase [s], summed over coupling steps.
-#[derive(Clone, Copy, Debug, Default, serde::Serialize)]
-pub struct GpuTimings {
-    pub steps: u64,
-    /// Host-side preparation (fairlead displacements, decoding forces).
-    pub host: f64,
-    /// `write_buffer` of fairleads and globals.
-    pub upload: f64,
-    /// Submission to completion of the stepping (only apart from readback with `profile`).
-    pub gpu: f64,
-    /// Copy to the staging buffer, map and read.
-    pub readback: f64,
-}
+pub type GpuTimings = crate::backend::DeviceTimings;
 
 /// Batches of fewer lines than this use the workgroup kernel by default, larger ones the two-pass
 /// kernel. Measured on lavapipe (`vfmoor bench --kernel ...`, OC3, f32): the workgroup kernel is
@@ -96,6 +96,9 @@ pub(super) struct Config {
     pub profile: bool,
     /// Whether the seas have components (else the kernels see still water and the current).
     pub waves_on: bool,
+    /// Strips per realization summed on the device (0 without waves: the host's sum in still
+    /// water is cheap).
+    pub strips: usize,
 }
 
 /// The seas on the device: per sea a header (direction cos, sin, depth, ramp time) and its
@@ -149,12 +152,25 @@ pub(super) struct Scratch {
     pub components: Vec<u8>,
 }
 
+/// Chunks submitted and completed together, with the buffer their outputs are read back into
+/// and the submission in flight.
+pub(super) struct Group {
+    /// Its chunks (indices) and its realizations.
+    pub chunks: std::ops::Range<usize>,
+    pub realizations: std::ops::Range<usize>,
+    pub readback: wgpu::Buffer,
+    pub size: u64,
+    pub pending: Option<(wgpu::SubmissionIndex, Pending)>,
+}
+
+/// The readback's map result, when it arrives.
+pub(super) type Pending = std::sync::mpsc::Receiver<Result<(), wgpu::BufferAsyncError>>;
+
 /// The device buffers of the batch.
 pub(super) struct Buffers {
     pub shared: Shared,
     pub chunks: Vec<Chunk>,
-    pub readback: wgpu::Buffer,
-    pub readback_size: u64,
+    pub groups: Vec<Group>,
 }
 
 pub struct GpuBackend {
@@ -171,6 +187,18 @@ pub struct GpuBackend {
     /// Fairlead positions at the start of the last coupling step (for the parabolic path).
     pub(super) fair_prev: Vec<V3>,
     pub(super) forces: Vec<EndForces>,
+    /// The strips' frames for the coming step (uploaded with the fairleads), whether they were
+    /// set for it, and the sums read back, for `strip_time` (NaN: none).
+    pub(super) frames: Vec<StripFrame>,
+    pub(super) frames_set: bool,
+    pub(super) sums: Vec<StripSums>,
+    pub(super) strip_time: f64,
+    /// The step in flight: its start, its kinematics' time, whether it steps, and whether its
+    /// frames were set.
+    pub(super) step_t0: f64,
+    pub(super) step_t_kin: f64,
+    pub(super) stepping: bool,
+    pub(super) strips_for: bool,
     pub timings: GpuTimings,
 }
 
@@ -253,6 +281,41 @@ fn choose_kernel(
     }
 }
 
+/// `count` groups of consecutive chunks (as even in realizations as the chunks allow), each
+/// with its readback buffer; sets each chunk's offset in it.
+fn make_groups(dev: &wgpu::Device, chunks: &mut [Chunk], count: usize, prec: Precision) -> Vec<Group> {
+    let total: usize = chunks.iter().map(|c| c.realizations).sum();
+    let count = count.clamp(1, chunks.len().max(1));
+    let mut groups = Vec::with_capacity(count);
+    let (mut c0, mut r0) = (0, 0);
+    for g in 0..count {
+        // Chunks until this group's share of the realizations is reached.
+        let target = total * (g + 1) / count;
+        let (mut c1, mut r1, mut size) = (c0, r0, 0u64);
+        while c1 < chunks.len() && (r1 < target || c1 == c0) && chunks.len() - c1 > count - g - 1 {
+            chunks[c1].readback_offset = size;
+            size += chunks[c1].readback_bytes(prec);
+            r1 += chunks[c1].realizations;
+            c1 += 1;
+        }
+        let readback = dev.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("readback"),
+            size: size.max(256),
+            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        groups.push(Group {
+            chunks: c0..c1,
+            realizations: r0..r1,
+            readback,
+            size: size.max(256),
+            pending: None,
+        });
+        (c0, r0) = (c1, r1);
+    }
+    groups
+}
+
 impl GpuBackend {
     /// A backend for `state` (any number of realizations of `sys`) on `ctx`, in `seas` (one for
     /// all realizations or one each).
@@ -278,6 +341,7 @@ impl GpuBackend {
         let sea_table = Seas::new(seas);
         let wave_count = seas[0].components.len();
         let waves_on = wave_count > 0;
+        let strips: &[StripConst] = if waves_on { &opts.strips } else { &[] };
         let mut components = Vec::new();
         layout::push_vec4s(prec, sea_table.rows_at(0.0), &mut components);
         let shared = Shared::new(
@@ -289,17 +353,25 @@ impl GpuBackend {
             substeps,
             &global_values(&sys, sea_table.current, h, 0.0, 0.0, 0.0),
             &components,
+            strips,
         );
         // Chunks of realizations, each within the binding limit.
         let max_binding = ctx
             .limits
             .max_storage_buffer_binding_size
             .min(ctx.limits.max_buffer_size);
-        let per_r = (npr as u64 * 2 * v4).max(epr as u64 * 2 * v4).max(1);
+        let per_r = (npr as u64 * 2 * v4)
+            .max(epr as u64 * 2 * v4)
+            .max(chunk::out_bytes(n_lines as u32, 1, prec))
+            .max(chunk::fair_rows(n_lines as u32, 1) * v4)
+            .max(1);
         let mut per_chunk = ((max_binding / per_r) as usize).max(1);
         if let Some(cap) = opts.max_realizations_per_chunk {
             per_chunk = per_chunk.min(cap.max(1));
         }
+        // At least as many chunks as groups.
+        let groups = opts.groups.clamp(1, realizations.max(1));
+        per_chunk = per_chunk.min(realizations.div_ceil(groups).max(1));
         // The non-finite flag's key, substep * nodes + node, must fit a u32.
         per_chunk = per_chunk.min((u32::MAX as usize / substeps.max(1) / npr.max(1)).max(1));
         let spec = ChunkSpec {
@@ -312,9 +384,10 @@ impl GpuBackend {
                 (true, true) => 2,
             },
             sea_per_realization: seas.len() > 1,
+            strips: strips.len(),
         };
         let mut chunks = Vec::new();
-        let (mut first, mut readback_size) = (0, 0u64);
+        let mut first = 0;
         while first < realizations {
             let nr = per_chunk.min(realizations - first);
             let c = Chunk::new(
@@ -327,18 +400,11 @@ impl GpuBackend {
                 first,
                 nr,
                 &spec,
-                readback_size,
             );
-            readback_size += chunk::readback_bytes(c.line_instances, prec);
             chunks.push(c);
             first += nr;
         }
-        let readback = ctx.device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("readback"),
-            size: readback_size,
-            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
+        let groups = make_groups(&ctx.device, &mut chunks, groups, prec);
         ctx.check()?;
         let mut b = GpuBackend {
             scratch: Scratch {
@@ -348,6 +414,10 @@ impl GpuBackend {
             },
             fair_prev: Vec::new(),
             forces: vec![EndForces::default(); realizations * n_lines],
+            frames: vec![StripFrame::default(); if strips.is_empty() { 0 } else { realizations }],
+            frames_set: false,
+            sums: vec![StripSums::default(); if strips.is_empty() { 0 } else { realizations }],
+            strip_time: f64::NAN,
             config: Config {
                 prec,
                 kernel,
@@ -356,13 +426,13 @@ impl GpuBackend {
                 parabolic: opts.parabolic_fairleads,
                 profile: opts.profile,
                 waves_on,
+                strips: strips.len(),
             },
-            buffers: Buffers {
-                shared,
-                chunks,
-                readback,
-                readback_size,
-            },
+            buffers: Buffers { shared, chunks, groups },
+            step_t0: 0.0,
+            step_t_kin: 0.0,
+            stepping: false,
+            strips_for: false,
             seas: sea_table,
             sys,
             pipes,
@@ -413,10 +483,20 @@ impl LineBackend for GpuBackend {
 
     fn step(&mut self, t0: f64, fair_from: &[V3], fair_to: &[V3]) -> Result<(), Error> {
         assert_eq!(fair_from.len(), self.realizations * self.sys.lines.len());
-        let r = self.run(t0, fair_from, fair_to, true);
-        self.fair_prev.clear();
-        self.fair_prev.extend_from_slice(fair_from);
-        r
+        self.run(t0, fair_from, fair_to, true)
+    }
+
+    fn groups(&self) -> Vec<std::ops::Range<usize>> {
+        self.buffers.groups.iter().map(|g| g.realizations.clone()).collect()
+    }
+
+    fn submit(&mut self, g: usize, t0: f64, fair_from: &[V3], fair_to: &[V3]) -> Result<(), Error> {
+        assert_eq!(fair_from.len(), self.realizations * self.sys.lines.len());
+        self.submit_group(g, t0, fair_from, fair_to, true)
+    }
+
+    fn complete(&mut self, g: usize) -> Result<(), Error> {
+        self.complete_group(g)
     }
 
     fn end_forces(&self) -> &[EndForces] {
@@ -425,5 +505,28 @@ impl LineBackend for GpuBackend {
 
     fn positions(&self, realization: usize) -> Result<Vec<V3>, Error> {
         self.read_positions(realization)
+    }
+
+    fn set_strip_frames(&mut self, first: usize, frames: &[StripFrame]) {
+        if self.config.strips > 0 {
+            self.frames[first..first + frames.len()].copy_from_slice(frames);
+            self.frames_set = true;
+        }
+    }
+
+    fn device_timings(&self) -> Option<DeviceTimings> {
+        Some(self.timings)
+    }
+
+    fn sum_strips_now(&mut self, t: f64, fair: &[V3]) -> Result<(), Error> {
+        if self.config.strips == 0 {
+            return Ok(());
+        }
+        // Not stepping: the kinematics, strip sums and end forces of the current state at t.
+        self.run(t, fair, fair, false)
+    }
+
+    fn strip_sums(&self) -> Option<(f64, &[StripSums])> {
+        (self.config.strips > 0).then_some((self.strip_time, &self.sums[..]))
     }
 }

@@ -10,6 +10,7 @@ use super::precision::Precision;
 use super::shaders::{self, step as bind};
 use crate::line::state::BatchState;
 use crate::line::MooringSystem;
+use crate::platform::morison::StripConst;
 use crate::vec3::V3;
 use wgpu::util::DeviceExt;
 
@@ -62,7 +63,8 @@ pub struct Shared {
 
 impl Shared {
     /// The shared buffers of `sys` with node references `refs` (realization 0's positions),
-    /// `substeps` per coupling step and the seas' component rows `components`.
+    /// `substeps` per coupling step, the seas' component rows `components` and the platform's
+    /// Morison strips `strips` (summed by `strips_pass`).
     #[allow(clippy::too_many_arguments)]
     pub fn new(
         dev: &wgpu::Device,
@@ -73,6 +75,7 @@ impl Shared {
         substeps: usize,
         globals: &GlobalValues,
         components: &[u8],
+        strips: &[StripConst],
     ) -> Shared {
         let npr = sys.nodes_per_realization();
         let epr = sys.elems_per_realization();
@@ -101,7 +104,8 @@ impl Shared {
         }
         let infos = init(dev, "infos", bytemuck::cast_slice(&infos), UNIFORM);
         // References: realization 0's node positions (z relative to the seabed), then its
-        // element vectors, each tagged with its line.
+        // element vectors, each tagged with its line, then per strip its rest position (z relative
+        // to the seabed) and height, and its inertia and drag constants.
         let n_lines = sys.lines.len();
         let mut ref_bytes = Vec::with_capacity(((npr + epr) as u64 * v4) as usize);
         let line_of_node: Vec<usize> = (0..n_lines)
@@ -126,6 +130,16 @@ impl Shared {
                 &mut ref_bytes,
             );
         }
+        layout::push_vec4s(
+            prec,
+            strips.iter().flat_map(|c| {
+                [
+                    [c.rest.x, c.rest.y, c.rest.z - z_bot, c.z],
+                    [c.inertia, c.drag, 0.0, 0.0],
+                ]
+            }),
+            &mut ref_bytes,
+        );
         let refs = init(
             dev,
             "refs",
@@ -160,6 +174,8 @@ pub struct Chunk {
     pub first: usize,
     pub realizations: usize,
     pub line_instances: u32,
+    /// Realizations whose platform strips it sums (0 or all of them).
+    pub strip_sums: u32,
     pub nodes_total: u32,
     pub elems_total: u32,
     pub nodes: wgpu::Buffer,
@@ -167,7 +183,7 @@ pub struct Chunk {
     pub out: wgpu::Buffer,
     pub flags: wgpu::Buffer,
     pub bind_group: wgpu::BindGroup,
-    /// Where its outputs go in the readback buffer [bytes].
+    /// Where its outputs go in its group's readback buffer [bytes].
     pub readback_offset: u64,
 }
 
@@ -182,6 +198,8 @@ pub struct ChunkSpec {
     pub kin_held: u32,
     /// Whether each realization has its own sea.
     pub sea_per_realization: bool,
+    /// Morison strips per realization (0: the host sums them).
+    pub strips: usize,
 }
 
 impl Chunk {
@@ -198,7 +216,6 @@ impl Chunk {
         first: usize,
         count: usize,
         spec: &ChunkSpec,
-        readback_offset: u64,
     ) -> Chunk {
         let prec = spec.prec;
         let v4 = layout::vec4_size(prec);
@@ -218,6 +235,8 @@ impl Chunk {
             kin_held: spec.kin_held,
             first_realization: first as u32,
             sea_per_realization: spec.sea_per_realization as u32,
+            strips: spec.strips as u32,
+            _pad: [0; 3],
         };
         let counts_buf = init(dev, "counts", bytemuck::bytes_of(&counts), UNIFORM);
         let mut node_bytes = Vec::with_capacity((count * npr * 2) * v4 as usize);
@@ -245,8 +264,9 @@ impl Chunk {
         );
         let nodes = init(dev, "nodes", &node_bytes, STORAGE);
         let elems = init(dev, "elems", &elem_bytes, STORAGE);
-        let fair = empty(dev, "fair", inst as u64 * 3 * v4);
-        let out = empty(dev, "out", inst as u64 * 3 * v4);
+        let strip_sums = if spec.strips > 0 { count as u32 } else { 0 };
+        let fair = empty(dev, "fair", fair_rows(inst, strip_sums) * v4);
+        let out = empty(dev, "out", out_bytes(inst, strip_sums, prec));
         let flags = init(dev, "flags", bytemuck::cast_slice(&FLAGS_INIT), STORAGE);
         let kin_size = if spec.wave_count > 0 {
             (count * npr) as u64 * 2 * v4
@@ -284,6 +304,7 @@ impl Chunk {
             first,
             realizations: count,
             line_instances: inst,
+            strip_sums,
             nodes_total: counts.nodes_total,
             elems_total: counts.elems_total,
             nodes,
@@ -291,23 +312,35 @@ impl Chunk {
             out,
             flags,
             bind_group,
-            readback_offset,
+            readback_offset: 0,
         }
     }
 
-    /// Bytes of its outputs (two records per line instance) in the readback buffer.
+    /// Bytes of its outputs in the readback buffer.
     pub fn out_bytes(&self, prec: Precision) -> u64 {
-        out_bytes(self.line_instances, prec)
+        out_bytes(self.line_instances, self.strip_sums, prec)
+    }
+
+    /// Bytes it takes in the readback buffer.
+    pub fn readback_bytes(&self, prec: Precision) -> u64 {
+        readback_bytes(self.line_instances, self.strip_sums, prec)
     }
 }
 
-/// Bytes of the outputs of `line_instances` lines: two records each.
-pub fn out_bytes(line_instances: u32, prec: Precision) -> u64 {
-    line_instances as u64 * 2 * layout::vec4_size(prec)
+/// Bytes of the outputs of `line_instances` lines and `strip_sums` realizations' strips: two
+/// records each (end forces; F and G).
+pub fn out_bytes(line_instances: u32, strip_sums: u32, prec: Precision) -> u64 {
+    (line_instances as u64 + strip_sums as u64) * 2 * layout::vec4_size(prec)
 }
 
-/// Bytes a chunk of `line_instances` lines takes in the readback buffer: its outputs and its
-/// flags, to a 256-byte boundary.
-pub fn readback_bytes(line_instances: u32, prec: Precision) -> u64 {
-    (out_bytes(line_instances, prec) + 16).div_ceil(256) * 256
+/// Records of the uploaded `fair` buffer: three per line (the fairlead's displacement at t_n and
+/// t_{n+1}, its path's curvature) and three per realization whose strips are summed (its frame).
+pub fn fair_rows(line_instances: u32, strip_sums: u32) -> u64 {
+    3 * (line_instances as u64 + strip_sums as u64)
+}
+
+/// Bytes a chunk takes in the readback buffer: its outputs and its flags, to a 256-byte
+/// boundary.
+pub fn readback_bytes(line_instances: u32, strip_sums: u32, prec: Precision) -> u64 {
+    (out_bytes(line_instances, strip_sums, prec) + 16).div_ceil(256) * 256
 }

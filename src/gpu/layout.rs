@@ -34,6 +34,8 @@ pub struct Counts {
     pub kin_held: u32,
     pub first_realization: u32,
     pub sea_per_realization: u32,
+    pub strips: u32,
+    pub _pad: [u32; 3],
 }
 
 /// `Substep` in step.wgsl (bound at a dynamic offset).
@@ -53,7 +55,7 @@ pub struct TestCounts {
 }
 
 const _: () = assert!(std::mem::size_of::<LineInfo>() == 16);
-const _: () = assert!(std::mem::size_of::<Counts>() == 48);
+const _: () = assert!(std::mem::size_of::<Counts>() == 64);
 const _: () = assert!(std::mem::size_of::<Substep>() == 16);
 const _: () = assert!(std::mem::size_of::<TestCounts>() == 16);
 

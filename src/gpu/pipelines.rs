@@ -19,6 +19,8 @@ pub struct Pipelines {
     pub end_forces: wgpu::ComputePipeline,
     /// The water kinematics at every node.
     pub kinematics: wgpu::ComputePipeline,
+    /// The sums of each realization's platform strips.
+    pub strips: wgpu::ComputePipeline,
 }
 
 /// The layout entry of one binding of the table.
@@ -89,6 +91,7 @@ impl Pipelines {
             nodes: pipeline("nodes_pass"),
             end_forces: pipeline("end_forces"),
             kinematics: pipeline("kinematics_pass"),
+            strips: pipeline("strips_pass"),
             layout,
         };
         if let Some(e) = pollster::block_on(scope.pop()) {

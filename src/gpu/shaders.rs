@@ -114,6 +114,7 @@ const KINEMATICS: &str = include_str!("../../shaders/kinematics.wgsl");
 const INTERNAL_FORCE: &str = include_str!("../../shaders/internal_force.wgsl");
 const MORISON: &str = include_str!("../../shaders/morison.wgsl");
 const SEABED: &str = include_str!("../../shaders/seabed.wgsl");
+const STRIPS: &str = include_str!("../../shaders/strips.wgsl");
 const UPDATE: &str = include_str!("../../shaders/update.wgsl");
 const STEP: &str = include_str!("../../shaders/step.wgsl");
 const TERMS: &str = include_str!("../../shaders/terms.wgsl");
@@ -145,6 +146,7 @@ fn physics(p: Precision, bindings: &[Binding]) -> String {
         INTERNAL_FORCE,
         MORISON,
         SEABED,
+        STRIPS,
         UPDATE,
     ]
     .join("\n")

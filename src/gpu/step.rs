@@ -7,6 +7,7 @@ use super::chunk::FLAGS_INIT;
 use super::layout;
 use super::shaders::WG_SIZE;
 use crate::line::kernel::EndForces;
+use crate::platform::morison::StripSums;
 use crate::vec3::V3;
 use crate::Error;
 use std::time::Instant;
@@ -37,20 +38,57 @@ fn map_read(ctx: &super::GpuContext, slice: &wgpu::BufferSlice<'_>) -> Result<()
 }
 
 impl GpuBackend {
-    /// One coupling step (`stepping = false`: only the end forces of the current state).
+    /// One coupling step of every group (`stepping = false`: only the end forces of the current
+    /// state): all submitted, then all completed.
     pub(super) fn run(&mut self, t0: f64, fair_from: &[V3], fair_to: &[V3], stepping: bool) -> Result<(), Error> {
+        for g in 0..self.buffers.groups.len() {
+            self.submit_group(g, t0, fair_from, fair_to, stepping)?;
+        }
+        let mut failure = None;
+        for g in 0..self.buffers.groups.len() {
+            if let Err(e) = self.complete_group(g) {
+                failure.get_or_insert(e);
+            }
+        }
+        failure.map_or(Ok(()), Err)
+    }
+
+    /// Uploads group `g`'s fairlead paths (and, with the first group, the step's globals),
+    /// records its stepping, kinematics, strip sums and end forces with the copy of its outputs,
+    /// and submits them, without waiting.
+    pub(super) fn submit_group(
+        &mut self,
+        g: usize,
+        t0: f64,
+        fair_from: &[V3],
+        fair_to: &[V3],
+        stepping: bool,
+    ) -> Result<(), Error> {
         let t_start = Instant::now();
         let ctx = self.ctx.clone();
         let c = self.config;
         // Kinematics are evaluated at the end of this step (the next step's substeps hold them).
         let t_kin = if stepping { t0 + c.substeps as f64 * c.h } else { t0 };
-        let host = self.upload(t0, t_kin, fair_from, fair_to, stepping);
+        if g == 0 {
+            self.step_t0 = t0;
+            self.step_t_kin = t_kin;
+            self.stepping = stepping;
+            self.strips_for = self.frames_set;
+            self.frames_set = false;
+            self.write_globals(t0, t_kin);
+        }
+        let host = self.upload(g, fair_from, fair_to, stepping);
+        if stepping && g + 1 == self.buffers.groups.len() {
+            // The fairleads at t_{n-1} of the next step are this step's starting points.
+            self.fair_prev.clear();
+            self.fair_prev.extend_from_slice(fair_from);
+        }
         let upload = t_start.elapsed().as_secs_f64() - host;
         let t_gpu = Instant::now();
         let mut enc = ctx.device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("vfmoor step"),
         });
-        self.encode(&mut enc, stepping);
+        self.encode(g, &mut enc, stepping);
         if c.profile {
             ctx.queue.submit([enc.finish()]);
             ctx.wait()?;
@@ -58,35 +96,78 @@ impl GpuBackend {
                 label: Some("vfmoor readback"),
             });
         }
-        let gpu_submitted = t_gpu.elapsed().as_secs_f64();
-        let t_read = Instant::now();
-        let (failure, decode) = self.read_back(enc, t0)?;
-        let readback_total = t_read.elapsed().as_secs_f64();
+        let gpu = t_gpu.elapsed().as_secs_f64();
+        let group = &mut self.buffers.groups[g];
+        for ch in &self.buffers.chunks[group.chunks.clone()] {
+            let size = ch.out_bytes(c.prec);
+            enc.copy_buffer_to_buffer(&ch.out, 0, &group.readback, ch.readback_offset, size);
+            enc.copy_buffer_to_buffer(&ch.flags, 0, &group.readback, ch.readback_offset + size, 16);
+        }
+        let index = ctx.queue.submit([enc.finish()]);
+        let (tx, rx) = std::sync::mpsc::channel();
+        group
+            .readback
+            .slice(..group.size)
+            .map_async(wgpu::MapMode::Read, move |r| {
+                let _ = tx.send(r);
+            });
+        group.pending = Some((index, rx));
         if stepping {
             let t = &mut self.timings;
-            t.steps += 1;
-            t.host += host + decode;
+            t.host += host;
             t.upload += upload;
-            if c.profile {
-                t.gpu += gpu_submitted;
-                t.readback += readback_total;
-            } else {
-                // Stepping and readback complete together: the wait counts as GPU time.
-                t.gpu += gpu_submitted + readback_total;
-            }
+            t.gpu += gpu;
         }
-        match failure {
-            Some(e) => Err(e),
-            None => Ok(()),
-        }
+        Ok(())
     }
 
-    /// Writes the globals, a new sea epoch when one is due, and every chunk's fairlead paths.
-    /// Returns the host time spent preparing them [s].
-    fn upload(&mut self, t0: f64, t_kin: f64, fair_from: &[V3], fair_to: &[V3], stepping: bool) -> f64 {
+    /// Waits for group `g`'s submission and decodes its end forces, strip sums and non-finite
+    /// flags. Returns the first non-finite event as the error.
+    pub(super) fn complete_group(&mut self, g: usize) -> Result<(), Error> {
+        let ctx = self.ctx.clone();
+        let c = self.config;
+        let t_wait = Instant::now();
+        let Some((index, rx)) = self.buffers.groups[g].pending.take() else {
+            return Ok(());
+        };
+        ctx.device
+            .poll(wgpu::PollType::Wait {
+                submission_index: Some(index),
+                timeout: None,
+            })
+            .map_err(|e| lost("waiting for the GPU failed", e))?;
+        rx.recv()
+            .map_err(|e| lost("readback lost", e))?
+            .map_err(|e| lost("readback failed", e))?;
+        let waited = t_wait.elapsed().as_secs_f64();
+        let th = Instant::now();
+        let failure = self.decode(g)?;
+        let decode = th.elapsed().as_secs_f64();
+        if g + 1 == self.buffers.groups.len() {
+            // The sums are for t_kin when the frames were set for this step.
+            self.strip_time = if self.strips_for { self.step_t_kin } else { f64::NAN };
+        }
+        ctx.check()?;
+        if self.stepping {
+            let t = &mut self.timings;
+            if g + 1 == self.buffers.groups.len() {
+                t.steps += 1;
+            }
+            t.host += decode;
+            if c.profile {
+                t.readback += waited;
+            } else {
+                // Stepping and readback complete together: the wait counts as GPU time.
+                t.gpu += waited;
+            }
+        }
+        failure.map_or(Ok(()), Err)
+    }
+
+    /// Writes the globals and a new sea epoch when one is due.
+    fn write_globals(&mut self, t0: f64, t_kin: f64) {
         let queue = &self.ctx.queue;
         let c = self.config;
-        let n_lines = self.sys.lines.len();
         if c.waves_on && !(self.seas.epoch..=self.seas.epoch + SEA_EPOCH).contains(&t_kin) {
             self.seas.epoch = t_kin;
             self.scratch.components.clear();
@@ -97,11 +178,19 @@ impl GpuBackend {
         let g = global_values(&self.sys, self.seas.current, c.h, t0, t_kin, self.seas.epoch);
         layout::push_globals(c.prec, &g, &mut self.scratch.globals);
         queue.write_buffer(&self.buffers.shared.globals, 0, &self.scratch.globals);
+    }
+
+    /// Writes group `g`'s fairlead paths and strip frames. Returns the host time spent
+    /// preparing them [s].
+    fn upload(&mut self, g: usize, fair_from: &[V3], fair_to: &[V3], stepping: bool) -> f64 {
+        let queue = &self.ctx.queue;
+        let c = self.config;
+        let n_lines = self.sys.lines.len();
         let mut host = 0.0;
         // The fairleads at t_{n-1} are the last step's starting points (none yet: straight lines),
         // as on the CPU (`fairlead_path` in src/line/kernel.rs).
         let curved = c.parabolic && stepping && self.fair_prev.len() == fair_from.len();
-        for ch in &self.buffers.chunks {
+        for ch in &self.buffers.chunks[self.buffers.groups[g].chunks.clone()] {
             let th = Instant::now();
             self.scratch.fair.clear();
             let (prev, refs, sys) = (&self.fair_prev, &self.refs, &self.sys);
@@ -118,20 +207,30 @@ impl GpuBackend {
                 [[a.x, a.y, a.z, 0.0], [b.x, b.y, b.z, 0.0], [k.x, k.y, k.z, 0.0]]
             });
             layout::push_vec4s(c.prec, rows, &mut self.scratch.fair);
+            if ch.strip_sums > 0 {
+                let frames = self.frames[ch.first..ch.first + ch.realizations].iter().flat_map(|f| {
+                    [
+                        [f.axis.x, f.axis.y, f.axis.z, f.origin.z],
+                        [f.spin.x, f.spin.y, f.spin.z, 0.0],
+                        [f.velocity.x, f.velocity.y, f.velocity.z, 0.0],
+                    ]
+                });
+                layout::push_vec4s(c.prec, frames, &mut self.scratch.fair);
+            }
             host += th.elapsed().as_secs_f64();
             queue.write_buffer(&ch.fair, 0, &self.scratch.fair);
         }
         host
     }
 
-    /// Records the stepping (when `stepping`), the kinematics and the end forces of every chunk.
-    fn encode(&self, enc: &mut wgpu::CommandEncoder, stepping: bool) {
+    /// Records group `g`'s stepping (when `stepping`), kinematics, strip sums and end forces.
+    fn encode(&self, g: usize, enc: &mut wgpu::CommandEncoder, stepping: bool) {
         let (p, c) = (&self.pipes, self.config);
         let mut pass = enc.begin_compute_pass(&wgpu::ComputePassDescriptor {
             label: Some("vfmoor step"),
             timestamp_writes: None,
         });
-        for ch in &self.buffers.chunks {
+        for ch in &self.buffers.chunks[self.buffers.groups[g].chunks.clone()] {
             if stepping {
                 match c.kernel {
                     Kernel::Workgroup => {
@@ -158,6 +257,11 @@ impl GpuBackend {
                 pass.set_pipeline(&p.kinematics);
                 let (x, y) = dims(ch.nodes_total.div_ceil(WG_SIZE));
                 pass.dispatch_workgroups(x, y, 1);
+                if ch.strip_sums > 0 {
+                    pass.set_pipeline(&p.strips);
+                    let (x, y) = dims(ch.strip_sums);
+                    pass.dispatch_workgroups(x, y, 1);
+                }
             }
             pass.set_pipeline(&p.end_forces);
             let (x, y) = dims(ch.line_instances.div_ceil(WG_SIZE));
@@ -165,27 +269,20 @@ impl GpuBackend {
         }
     }
 
-    /// Copies every chunk's end forces and flags to the readback buffer, submits `enc`, waits,
-    /// and decodes them. Returns the first non-finite event and the decoding time [s].
-    fn read_back(&mut self, mut enc: wgpu::CommandEncoder, t0: f64) -> Result<(Option<Error>, f64), Error> {
-        let ctx = self.ctx.clone();
+    /// Decodes group `g`'s mapped readback: end forces, strip sums and the first non-finite
+    /// event, then unmaps it.
+    fn decode(&mut self, g: usize) -> Result<Option<Error>, Error> {
         let prec = self.config.prec;
         let n_lines = self.sys.lines.len();
         let npr = self.sys.nodes_per_realization();
+        let t0 = self.step_t0;
         let b = &self.buffers;
-        for ch in &b.chunks {
-            let size = ch.out_bytes(prec);
-            enc.copy_buffer_to_buffer(&ch.out, 0, &b.readback, ch.readback_offset, size);
-            enc.copy_buffer_to_buffer(&ch.flags, 0, &b.readback, ch.readback_offset + size, 16);
-        }
-        ctx.queue.submit([enc.finish()]);
-        let slice = b.readback.slice(..b.readback_size);
-        map_read(&ctx, &slice)?;
+        let group = &b.groups[g];
+        let slice = group.readback.slice(..group.size);
         let mut failure = None;
-        let th = Instant::now();
         {
             let view = slice.get_mapped_range().map_err(|e| lost("readback range", e))?;
-            for ch in &b.chunks {
+            for ch in &b.chunks[group.chunks.clone()] {
                 let size = ch.out_bytes(prec) as usize;
                 let o = ch.readback_offset as usize;
                 let out = &view[o..o + size];
@@ -198,6 +295,11 @@ impl GpuBackend {
                         anchor: V3::new(a[0], a[1], a[2]),
                         top_tension: a[3],
                     };
+                }
+                for q in 0..ch.strip_sums as usize {
+                    let f = layout::vec4_at(prec, out, 2 * (ch.line_instances as usize + q));
+                    let g = layout::vec4_at(prec, out, 2 * (ch.line_instances as usize + q) + 1);
+                    self.sums[ch.first + q] = StripSums([V3::new(f[0], f[1], f[2]), V3::new(g[0], g[1], g[2])]);
                 }
                 let word = |k: usize| {
                     let at = o + size + 4 * k;
@@ -219,10 +321,8 @@ impl GpuBackend {
                 }
             }
         }
-        let decode = th.elapsed().as_secs_f64();
-        b.readback.unmap();
-        ctx.check()?;
-        Ok((failure, decode))
+        group.readback.unmap();
+        Ok(failure)
     }
 
     /// Node positions of `realization` read back from the device [m].

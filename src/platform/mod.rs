@@ -3,4 +3,5 @@
 pub mod kinematics;
 pub mod mass;
 pub mod model;
+pub mod morison;
 pub mod nrel5mw;

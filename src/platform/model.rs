@@ -4,6 +4,7 @@
 
 use super::kinematics::{gyroscopic_moment, l_dot, l_matrix, skew, t_gb};
 use super::mass::MassProperties;
+use super::morison::{load_from_sums, submerged, StripConst, StripFrame, StripSums};
 use crate::kinematics::WaterKinematics;
 use crate::vec3::V3;
 use crate::waves::fixed_points::FixedPoints;
@@ -96,10 +97,13 @@ pub fn interpolate(table: &[(f64, f64)], x: f64) -> f64 {
     }
 }
 
-fn block(t: &Matrix3<f64>) -> Matrix6<f64> {
+/// blockdiag(t, t) m, by blocks.
+fn block_left(t: &Matrix3<f64>, m: &Matrix6<f64>) -> Matrix6<f64> {
     let mut b = Matrix6::zeros();
-    b.fixed_view_mut::<3, 3>(0, 0).copy_from(t);
-    b.fixed_view_mut::<3, 3>(3, 3).copy_from(t);
+    b.fixed_view_mut::<3, 6>(0, 0)
+        .copy_from(&(t * m.fixed_view::<3, 6>(0, 0)));
+    b.fixed_view_mut::<3, 6>(3, 0)
+        .copy_from(&(t * m.fixed_view::<3, 6>(3, 0)));
     b
 }
 
@@ -174,51 +178,75 @@ impl PlatformModel {
         waves: &Waves,
         time: f64,
     ) -> Vector6<f64> {
-        let tt = t.transpose();
-        let e = tt * Vector3::z();
-        let pos = |s: &Strip| x + tt * Vector3::new(0.0, 0.0, s.z);
-        let (mut f, mut m) = (Vector3::<f64>::zeros(), Vector3::<f64>::zeros());
-        let mut strip = |s: &Strip, u: V3, du: V3| {
-            let rb = Vector3::new(0.0, 0.0, s.z);
-            let vel = v + tt * w.cross(&rb);
-            let (u, du) = (Vector3::new(u.x, u.y, u.z), Vector3::new(du.x, du.y, du.z));
-            let vr = u - vel;
-            let vn = vr - e * vr.dot(&e);
-            let an = du - e * du.dot(&e);
-            let area = std::f64::consts::PI * s.diameter * s.diameter / 4.0;
-            let fg = (an * (self.rho_water * (1.0 + s.ca) * area)
-                + vn * (0.5 * self.rho_water * s.cd * s.diameter * vn.norm()))
-                * s.length;
-            let fb = t * fg;
-            f += fb;
-            m += rb.cross(&fb);
-        };
+        self.morison_load_given(t, x, v, w, waves, time, None)
+    }
+
+    /// As [`PlatformModel::morison_load`], with the strip sums at `time` given (as a line
+    /// backend computes them for the undisplaced strips, [`PlatformModel::strip_consts`]) instead
+    /// of summed here.
+    #[allow(clippy::too_many_arguments)]
+    pub fn morison_load_given(
+        &self,
+        t: &Matrix3<f64>,
+        x: &Vector3<f64>,
+        v: &Vector3<f64>,
+        w: &Vector3<f64>,
+        waves: &Waves,
+        time: f64,
+        given: Option<&StripSums>,
+    ) -> Vector6<f64> {
+        if let (WaveKinematics::Undisplaced, Some(sums)) = (self.wave_kinematics, given) {
+            return load_from_sums(t, sums);
+        }
+        let frame = StripFrame::new(t, x, v, w);
+        let rho = self.rho_water;
+        let mut sums = StripSums::default();
         match (self.wave_kinematics, &self.strip_waves) {
             (WaveKinematics::Undisplaced, Some(fp)) if fp.is_for(waves) => {
                 fp.eval(time, |i, u, du| {
-                    let s = &self.strips[i];
-                    if pos(s).z < 0.0 {
-                        strip(s, u, du);
+                    let c = StripConst::new(&self.strips[i], rho);
+                    if submerged(&frame, &c) {
+                        sums.add(&frame, &c, u, du);
                     }
                 });
             }
             (WaveKinematics::Undisplaced, _) => {
-                for s in self.strips.iter().filter(|s| pos(s).z < 0.0) {
-                    let (u, du) = waves.at(Self::strip_rest(s), time);
-                    strip(s, u, du);
+                for c in self.strips.iter().map(|s| StripConst::new(s, rho)) {
+                    if submerged(&frame, &c) {
+                        let (u, du) = waves.at(c.rest, time);
+                        sums.add(&frame, &c, u, du);
+                    }
                 }
             }
             (WaveKinematics::Displaced, _) => {
-                for s in &self.strips {
-                    let p = pos(s);
-                    if p.z < 0.0 {
-                        let (u, du) = waves.at(V3::new(p.x, p.y, p.z), time);
-                        strip(s, u, du);
+                for c in self.strips.iter().map(|s| StripConst::new(s, rho)) {
+                    if submerged(&frame, &c) {
+                        let (u, du) = waves.at(frame.origin + frame.axis * c.z, time);
+                        sums.add(&frame, &c, u, du);
                     }
                 }
             }
         }
-        join(f, m)
+        load_from_sums(t, &sums)
+    }
+
+    /// The constants of the strips, in order, for a line backend to sum them
+    /// ([`PlatformModel::morison_load_given`]); none for displaced kinematics, which the host
+    /// sums itself.
+    pub fn strip_consts(&self) -> Option<Vec<StripConst>> {
+        (self.wave_kinematics == WaveKinematics::Undisplaced)
+            .then(|| self.strips.iter().map(|s| StripConst::new(s, self.rho_water)).collect())
+    }
+
+    /// The strips' frame at state `x` with the lagged velocity from `x_prev` over `h`, as
+    /// [`PlatformModel::step`] forms it: where a line backend sums the strips for the next step.
+    pub fn strip_frame(x: &Vector6<f64>, x_prev: &Vector6<f64>, h: f64) -> StripFrame {
+        let xd = (x - x_prev) / h;
+        let (pos, ang) = split(x);
+        let (vel, ang_d) = split(&xd);
+        let t = t_gb(ang[0], ang[1], ang[2]);
+        let w = l_matrix(ang[1], ang[2]) * ang_d;
+        StripFrame::new(&t, &pos, &vel, &w)
     }
 
     /// Aerodynamic thrust (Eq. 37) along the shaft from the wind relative to the hub, and its
@@ -245,11 +273,14 @@ impl PlatformModel {
         ms.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-(rc * l) * m));
         ms.fixed_view_mut::<3, 3>(3, 0).copy_from(&(rc * t * m));
         ms.fixed_view_mut::<3, 3>(3, 3).copy_from(&(self.mass.inertia * l));
-        // Added mass acts on [a; w_dot] = blockdiag(T, L) X_ddot + [0; L_dot theta_dot].
-        let mut tl = Matrix6::zeros();
-        tl.fixed_view_mut::<3, 3>(0, 0).copy_from(t);
-        tl.fixed_view_mut::<3, 3>(3, 3).copy_from(l);
-        ms + self.added_mass * tl
+        // Added mass acts on [a; w_dot] = blockdiag(T, L) X_ddot + [0; L_dot theta_dot]; the
+        // product with the block-diagonal matrix by blocks.
+        let mu = &self.added_mass;
+        let mut v = ms.fixed_view_mut::<6, 3>(0, 0);
+        v += mu.fixed_view::<6, 3>(0, 0) * t;
+        let mut v = ms.fixed_view_mut::<6, 3>(0, 3);
+        v += mu.fixed_view::<6, 3>(0, 3) * l;
+        ms
     }
 }
 
@@ -273,7 +304,9 @@ pub struct PlatformState {
 
 impl PlatformModel {
     /// One central-difference step (Eq. 52) of length `h` at time `time` with the mooring load
-    /// `mooring` (global frame, force and moment about O_t). Returns X^{n+1} and the loads.
+    /// `mooring` (global frame, force and moment about O_t), and the undisplaced strips' sums at
+    /// `time` if a line backend summed them (else they are summed here). Returns X^{n+1} and the
+    /// loads.
     pub fn step(
         &self,
         st: &PlatformState,
@@ -281,6 +314,7 @@ impl PlatformModel {
         time: f64,
         waves: &Waves,
         mooring: &Vector6<f64>,
+        strip_sums: Option<&StripSums>,
     ) -> (Vector6<f64>, PlatformLoads) {
         let x = st.x;
         // Lagged velocity, as for the lines (explicit scheme).
@@ -291,10 +325,9 @@ impl PlatformModel {
         let l = l_matrix(ang[1], ang[2]);
         let ld = l_dot(ang[1], ang[2], ang_d[1], ang_d[2]);
         let w = l * ang_d;
-        let tb = block(&t);
         let ms = self.mass_matrix(&t, &l);
-        let cs = tb * self.b_damp;
-        let ks = tb * (self.c_hs + self.k_extra);
+        let cs = block_left(&t, &self.b_damp);
+        let ks = block_left(&t, &(self.c_hs + self.k_extra));
         // Velocity terms of the Newton-Euler equations moved to the right-hand side.
         let m = self.mass.mass;
         let rc = self.mass.cm;
@@ -313,9 +346,18 @@ impl PlatformModel {
         // Mooring load: global -> body.
         let (mf, mm) = split(mooring);
         let moor = join(t * mf, t * mm);
-        let t_morison = std::time::Instant::now();
-        let morison = self.morison_load(&t, &pos, &vel, &w, waves, time);
-        let morison_seconds = t_morison.elapsed().as_secs_f64();
+        // Timed only where the host sums the strips (given sums cost a rotation).
+        let (morison, morison_seconds) = match strip_sums {
+            Some(_) => (
+                self.morison_load_given(&t, &pos, &vel, &w, waves, time, strip_sums),
+                0.0,
+            ),
+            None => {
+                let t_morison = std::time::Instant::now();
+                let m = self.morison_load_given(&t, &pos, &vel, &w, waves, time, None);
+                (m, t_morison.elapsed().as_secs_f64())
+            }
+        };
         let f_all = join(f_inertia, m_inertia) - added_vel
             + self.gravity_load(&t)
             + self.buoyancy_load(&t)
