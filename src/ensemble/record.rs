@@ -156,7 +156,12 @@ impl Accumulator {
         if self.diverged.is_some() {
             return;
         }
-        if let Some((n, v)) = self.names.iter().zip(row).find(|(_, v)| !(v.abs() <= DIVERGED)) {
+        if let Some((n, v)) = self
+            .names
+            .iter()
+            .zip(row)
+            .find(|(_, v)| v.is_nan() || v.abs() > DIVERGED)
+        {
             self.diverged = Some(format!(
                 "the record diverged: {n} = {v:e} at t = {t:.2} s (beyond {DIVERGED:e}, or not finite)"
             ));
