@@ -18,7 +18,8 @@
 //!    [`output`]: streamed CSV, running statistics, atomic files; [`plot`]: PNG plots.
 //! 5. [`backend`]: the line-solver interface, its choices and the CPU backend; [`gpu`]: the GPU
 //!    backend (wgpu and WGSL).
-//! 6. [`case`]: the TOML input, `--set` overrides, validation and the resolved case.
+//! 6. [`case`]: the TOML input and MoorDyn decks read as cases, `--set` overrides, validation and
+//!    the resolved case.
 //! 7. [`drive`]: the time loop of prescribed-motion and coupled runs, the backend factory, the
 //!    output channels and `summary.json`.
 //! 8. [`ensemble`]: Monte Carlo ensembles; [`bench`]: throughput measurement.

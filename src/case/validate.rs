@@ -200,7 +200,7 @@ fn line_types(spec: &CaseFile, file: &Path) -> Result<(), Error> {
 
 /// Values of line type `i` that a real line cannot have, refused with the unit mistake they look
 /// like (`plausibility_check = false` on the type says they are meant).
-fn plausible(file: &Path, i: usize, t: &LineType) -> Result<(), Error> {
+pub(super) fn plausible(file: &Path, i: usize, t: &LineType) -> Result<(), Error> {
     let k = |f: &str| format!("line_types[{i}].{f}");
     let meant = "or set plausibility_check = false on this line type if the value is meant";
     if t.diameter > 2.0 {

@@ -1,0 +1,21 @@
+//! MoorDyn input decks (v1 and v2) read as cases: a deck is translated into the tree a TOML case
+//! gives, so `--set` and validation work on it unchanged.
+//!
+//! - [`lex`]: sections and rows with their line numbers, errors and notes;
+//! - [`tables`]: the line types, points and lines, column by column in v1's or v2's order;
+//! - [`options`]: the OPTIONS, used, noted or refused; [`outputs`]: the OUTPUTS list as a note;
+//! - [`translate`]: the deck to the case's [`entries`], each with the deck entry it came from;
+//! - [`convert`]: the equivalent TOML case, commented (`vfmoor convert`).
+
+pub mod convert;
+pub mod entries;
+pub mod lex;
+pub mod options;
+pub mod outputs;
+pub mod tables;
+pub mod translate;
+
+pub use convert::to_toml;
+pub use entries::{Entry, Translation};
+pub use lex::{is_deck, Note};
+pub use translate::{translate, DECK_DURATION};

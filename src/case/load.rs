@@ -1,0 +1,179 @@
+//! Loading a case: the file as text (a TOML case, or a MoorDyn deck translated into the same
+//! tree), `--set` overrides on the tree, the typed [`CaseFile`] and its validation into a
+//! [`Case`]; and `vfmoor convert`, a deck as the equivalent TOML case.
+
+use super::checks;
+use super::deck::{self, Translation};
+use super::ensemble;
+use super::model::{Case, Coupled};
+use super::overrides;
+use super::platform;
+use super::sea;
+use super::spec::CaseFile;
+use super::validate::{self, plausible};
+use crate::backend::{FairleadPath, KinematicsRefresh};
+use crate::Error;
+use std::path::Path;
+
+impl Case {
+    /// Whether the fairleads follow the parabolic path (`simulation.fairlead_path`).
+    pub fn parabolic_fairleads(&self) -> bool {
+        self.spec.simulation.fairlead_path == FairleadPath::Parabolic
+    }
+
+    /// When and where the water kinematics reach the line nodes (`simulation.kinematics`).
+    pub fn kinematics(&self) -> KinematicsRefresh {
+        self.spec.simulation.kinematics
+    }
+
+    /// Coupling steps of the whole run: the duration over dt, the last step whole.
+    pub fn coupling_steps(&self) -> usize {
+        (self.duration / self.dt - 1e-9).ceil() as usize
+    }
+
+    /// Reads, overrides (`key=value` strings) and validates a case file: TOML, or a MoorDyn
+    /// input deck (told by its content).
+    pub fn load(path: &Path, sets: &[String]) -> Result<Case, Error> {
+        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        Case::from_str(&text, path, sets)
+    }
+
+    /// As [`Case::load`], from text; `path` names the file in messages and anchors relative paths.
+    pub fn from_str(text: &str, path: &Path, sets: &[String]) -> Result<Case, Error> {
+        if !deck::is_deck(text) {
+            let mut table = parse_toml(text, path)?;
+            apply_sets(&mut table, sets)?;
+            return validate::validate(typed(table, path)?, path);
+        }
+        let tr = deck::translate(text, path)?;
+        let mut table = tr.table();
+        apply_sets(&mut table, sets)?;
+        let mut case = typed(table, path)
+            .and_then(|spec| validate::validate(spec, path))
+            .map_err(|e| tr.locate(e))?;
+        let mut notes = deck_notes(&tr, &case, path, sets);
+        notes.append(&mut case.notes);
+        case.notes = notes;
+        Ok(case)
+    }
+
+    /// The floating system of a realization: this case's, with the wave seed `seed` and the
+    /// drawn `inputs` applied. The same function resolves `vfmoor run --set waves.seed=SEED`
+    /// (with the drawn inputs as `--set`s), so the two give the same realization.
+    pub fn realization(&self, seed: u64, inputs: &[ensemble::Input]) -> Result<Coupled, Error> {
+        let mut spec = self.spec.clone();
+        if let Some(w) = spec.waves.as_mut() {
+            w.seed = seed;
+        }
+        for x in inputs {
+            ensemble::apply_input(&mut spec, &x.key, x.value);
+        }
+        let waves = sea::sea(&spec, &self.system.env, &self.path)?;
+        platform::resolve_coupled(&spec, &self.system.env, &self.path, waves)?.ok_or_else(|| {
+            Error::input(
+                &self.path,
+                "platform",
+                "is missing: a realization is of a coupled case",
+                "add [platform], e.g. as cases/oc3_lc3.toml",
+            )
+        })
+    }
+}
+
+/// A MoorDyn deck as the equivalent TOML case: the deck must load as a case (it is validated),
+/// and the TOML written loads to the same case.
+pub fn convert(text: &str, path: &Path) -> Result<String, Error> {
+    if !deck::is_deck(text) {
+        return Err(Error::input(
+            path,
+            "(file)",
+            "is not a MoorDyn input deck (no `---- SECTION ----` header lines, no MoorDyn title line)",
+            "give a MoorDyn v1 or v2 input file; a TOML case needs no conversion",
+        ));
+    }
+    Case::from_str(text, path, &[])?;
+    Ok(deck::to_toml(&deck::translate(text, path)?, path))
+}
+
+fn parse_toml(text: &str, path: &Path) -> Result<toml::Table, Error> {
+    toml::from_str(text).map_err(|e| {
+        let msg = e.message().to_string();
+        let at = e.span().map(|s| checks::line_col(text, s.start)).unwrap_or_default();
+        Error::input(
+            path,
+            format!("(syntax{at})"),
+            msg,
+            "correct the TOML syntax at that place",
+        )
+    })
+}
+
+fn apply_sets(table: &mut toml::Table, sets: &[String]) -> Result<(), Error> {
+    for s in sets {
+        let (p, v) = overrides::parse(s)?;
+        overrides::apply(table, &p, v)?;
+    }
+    Ok(())
+}
+
+/// The tree as the typed case file, its errors naming the key and the fix.
+fn typed(table: toml::Table, path: &Path) -> Result<CaseFile, Error> {
+    serde_path_to_error::deserialize(toml::Value::Table(table)).map_err(|e| {
+        let key = e.path().to_string();
+        let inner = e.into_inner().message().to_string();
+        let fix = if inner.starts_with("unknown field") {
+            "remove the key or correct its spelling (the allowed keys are listed above; see README, Case file reference)".to_string()
+        } else if let Some(rest) = inner.strip_prefix("missing field ") {
+            format!("add {rest} to this table (README, Case file reference, gives its unit)")
+        } else {
+            "give a value of the type named above (README, Case file reference)".to_string()
+        };
+        // Name the missing key itself, not only its table.
+        let key = match inner.strip_prefix("missing field `").and_then(|r| r.strip_suffix('`')) {
+            Some(field) if key == "." => field.to_string(),
+            Some(field) => format!("{key}.{field}"),
+            None if key == "." => "(top level)".into(),
+            None => key,
+        };
+        Error::input(path, key, inner, fix)
+    })
+}
+
+/// The deck's notes, less those a `--set` made moot, and the line types whose values look like
+/// a unit mistake (a deck's are taken as meant, so they are said, not refused).
+fn deck_notes(tr: &Translation, case: &Case, path: &Path, sets: &[String]) -> Vec<String> {
+    let set_keys: Vec<&str> = sets
+        .iter()
+        .filter_map(|s| s.split_once('='))
+        .map(|(k, _)| k.trim())
+        .collect();
+    let file = path.display();
+    let mut out: Vec<String> = tr
+        .notes
+        .iter()
+        .filter(|n| n.key.is_none_or(|k| !set_keys.contains(&k)))
+        .map(|n| match n.line {
+            Some(l) => format!("{file}:{l}: {}", n.text),
+            None => format!("{file}: {}", n.text),
+        })
+        .collect();
+    for (i, t) in case.spec.line_types.iter().enumerate() {
+        let checked = crate::line::LineType {
+            plausibility_check: true,
+            ..t.clone()
+        };
+        if let (false, Err(Error::Input { problem, key, .. })) = (t.plausibility_check, plausible(path, i, &checked)) {
+            let from = tr
+                .entries
+                .iter()
+                .find(|e| e.path() == key)
+                .map(|e| e.from.clone())
+                .unwrap_or(key);
+            out.push(format!(
+                "{file}: line type `{}` ({from}) {problem}; vfmoor runs it as given, as MoorDyn does",
+                t.name
+            ));
+        }
+    }
+    out
+}
