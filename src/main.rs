@@ -25,7 +25,7 @@ enum Cmd {
     /// Validate a case and print what it resolves to: nodes, masses, wet weight, the stable mooring
     /// step with the term that limits it, and the step that will be used.
     Check {
-        /// Case file (TOML).
+        /// Case file: TOML, or a MoorDyn input deck (v1 or v2, told by its content).
         case: PathBuf,
         /// Override a case key: `--set simulation.duration=60` (repeatable).
         #[arg(long = "set", value_name = "KEY=VALUE")]
@@ -104,6 +104,16 @@ enum Cmd {
         /// No progress bar.
         #[arg(long)]
         quiet: bool,
+    },
+    /// Write the TOML case equivalent to a MoorDyn input deck (v1 or v2): each value commented
+    /// with the deck line and entry it came from, and a header listing what the deck asks for that
+    /// vfmoor reads differently or does not carry over. The case written loads to the deck's run.
+    Convert {
+        /// MoorDyn input deck.
+        deck: PathBuf,
+        /// TOML case to write.
+        #[arg(long)]
+        out: PathBuf,
     },
     /// Merge ensemble shards (folders of `vfmoor ensemble` runs of the same case with disjoint
     /// --first/--realizations ranges) into the outputs one run would give.
@@ -344,6 +354,20 @@ fn real_main() -> Result<()> {
             };
             let doc = vfmoor::ensemble::run(&case, &sets, &opts)?;
             print_ensemble(&doc, &out);
+        }
+        Cmd::Convert { deck, out } => {
+            let text = std::fs::read_to_string(&deck).with_context(|| format!("{}: cannot read", deck.display()))?;
+            let toml = vfmoor::case::convert(&text, &deck)?;
+            std::fs::write(&out, toml).with_context(|| format!("{}: cannot write", out.display()))?;
+            // The case written must load as the deck does.
+            let c = Case::load(&out, &[])?;
+            println!(
+                "wrote {} from the MoorDyn deck {}: {} line(s), {} nodes; what was not carried over is listed in its header",
+                out.display(),
+                deck.display(),
+                c.system.lines.len(),
+                c.system.nodes_per_realization()
+            );
         }
         Cmd::Merge { dirs, out } => {
             let doc = vfmoor::ensemble::merge(&dirs, &out)?;
