@@ -153,7 +153,11 @@ fn the_gpu_groups_do_not_change_the_realizations() {
         .iter()
         .map(|s| s.to_string())
         .collect();
-    let prec = if ctx.adapter.shader_f64 { Precision::F64 } else { Precision::F32 };
+    let prec = if ctx.adapter.shader_f64 {
+        Precision::F64
+    } else {
+        Precision::F32
+    };
     let mut records = vec![];
     for groups in [1, 3] {
         let dir = tmp.path().join(format!("groups_{groups}"));
@@ -164,7 +168,10 @@ fn the_gpu_groups_do_not_change_the_realizations() {
         let doc = run(&lc3(), &sets, &o).unwrap();
         assert_eq!(doc.run.groups, Some(groups));
         let split = doc.run.split.expect("the time loop's split");
-        assert!(split.platform > 0.0 && split.lines > 0.0 && split.device_wait > 0.0, "{split:?}");
+        assert!(
+            split.platform > 0.0 && split.lines > 0.0 && split.device_wait > 0.0,
+            "{split:?}"
+        );
         records.push(read_records(&dir).unwrap());
     }
     assert_eq!(records[0].len(), 5);
