@@ -265,6 +265,8 @@ pub struct EnsembleBenchRow {
     pub split: Option<crate::ensemble::WallSplit>,
     /// The host's platform step per realization and coupling step [us] (summed over threads).
     pub platform_us_per_step: f64,
+    /// Device bytes per realization of a GPU batch.
+    pub device_bytes_per_realization: Option<u64>,
 }
 
 /// Runs the coupled case as an ensemble of each size on each backend (and GPU precision and
@@ -318,6 +320,7 @@ pub fn ensemble_sweep(
                     gpu_over_cpu: None,
                     platform_us_per_step: run.split.map(|s| 1e6 * s.platform / steps.max(1.0)).unwrap_or(0.0),
                     split: run.split,
+                    device_bytes_per_realization: run.device_bytes_per_realization,
                 });
             }
         }
@@ -339,11 +342,12 @@ pub fn ensemble_sweep(
 /// its host work, uploads and the wait for the device), and the rest.
 pub fn ensemble_table(rows: &[EnsembleBenchRow]) -> String {
     let mut s = format!(
-        "{:<34} {:>5} {:>7} {:>6} {:>9} {:>13} {:>7} {:>9} | {:>8} {:>7} {:>6} {:>8} {:>6} {:>6} {:>6}\n",
+        "{:<34} {:>5} {:>7} {:>6} {:>8} {:>9} {:>13} {:>7} {:>9} | {:>8} {:>7} {:>6} {:>8} {:>6} {:>6} {:>6}\n",
         "backend",
         "prec",
         "reals",
         "groups",
+        "dev kB/r",
         "wall [s]",
         "real-s per s",
         "gpu/cpu",
@@ -388,11 +392,14 @@ pub fn ensemble_table(rows: &[EnsembleBenchRow]) -> String {
             None => Default::default(),
         };
         s += &format!(
-            "{:<34} {:>5} {:>7} {:>6} {:>9.2} {:>13.1} {:>7} {:>9.2} | {:>8} {:>7} {:>6} {:>8} {:>6} {:>6} {:>6}\n",
+            "{:<34} {:>5} {:>7} {:>6} {:>8} {:>9.2} {:>13.1} {:>7} {:>9.2} | {:>8} {:>7} {:>6} {:>8} {:>6} {:>6} {:>6}\n",
             r.backend,
             r.precision,
             r.realizations,
             r.groups.map(|g| g.to_string()).unwrap_or_default(),
+            r.device_bytes_per_realization
+                .map(|b| format!("{:.1}", b as f64 / 1e3))
+                .unwrap_or_default(),
             r.wall_seconds,
             r.realization_seconds_per_wall_second,
             r.gpu_over_cpu.map(|x| format!("{x:.2}")).unwrap_or_default(),

@@ -77,6 +77,9 @@ pub struct EnsembleRun {
     /// Realization groups per GPU batch (host and device overlapped between them).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub groups: Option<usize>,
+    /// Device bytes per realization of a GPU batch.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub device_bytes_per_realization: Option<u64>,
 }
 
 /// `ensemble.json`.

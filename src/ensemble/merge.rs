@@ -126,6 +126,7 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<EnsembleDoc, Error> {
         total_wall_seconds: None,
         split: None,
         groups: None,
+        device_bytes_per_realization: None,
     };
     write_outputs(out, &plan, &recs, run)
 }

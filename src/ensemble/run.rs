@@ -120,6 +120,7 @@ pub fn run(path: &Path, sets: &[String], opts: &EnsembleOptions) -> Result<Ensem
     let t_loop = Instant::now();
     let keep = &opts.keep_series;
     let split = std::sync::Mutex::new(WallSplit::default());
+    let mut device_bytes = 0;
     let groups = opts.groups.unwrap_or(DEFAULT_GROUPS).max(1);
     let backend = match &target {
         Target::Cpu { note } => {
@@ -145,9 +146,10 @@ pub fn run(path: &Path, sets: &[String], opts: &EnsembleOptions) -> Result<Ensem
                     .map(|&i| ens.member(i, false))
                     .collect::<Result<Vec<_>, _>>()?;
                 let mut s = WallSplit::default();
-                runner::run_gpu_batch(
+                let b = runner::run_gpu_batch(
                     &ens, &members, &st, ctx, *precision, groups, dir, keep, &progress, &mut s,
                 )?;
+                device_bytes = device_bytes.max(b);
                 split.lock().map(|mut t| t.add(&s)).ok();
             }
             format!("gpu {precision}, batches of up to {cap}")
@@ -180,6 +182,7 @@ pub fn run(path: &Path, sets: &[String], opts: &EnsembleOptions) -> Result<Ensem
         total_wall_seconds: Some(t_total.elapsed().as_secs_f64()),
         split: split.into_inner().ok(),
         groups: matches!(target, Target::Gpu { .. }).then_some(groups),
+        device_bytes_per_realization: (device_bytes > 0).then_some(device_bytes),
     };
     write_outputs(dir, &plan, &records, run)
 }

@@ -207,7 +207,7 @@ pub fn run_cpu(
 
 /// Runs `members` as one GPU batch and writes their records. A realization that goes non-finite
 /// is recorded as failed and the batch is run again without it (the others' results do not
-/// depend on it).
+/// depend on it). Returns the device bytes per realization.
 #[allow(clippy::too_many_arguments)]
 pub fn run_gpu_batch(
     ens: &Ensemble,
@@ -220,11 +220,11 @@ pub fn run_gpu_batch(
     keep: &[usize],
     progress: &Progress,
     split: &mut WallSplit,
-) -> Result<Vec<Record>, Error> {
+) -> Result<u64, Error> {
     let case = &ens.base;
     let name = backend_name(Some(precision));
     let mut live: Vec<&Member> = members.iter().collect();
-    let mut out = vec![];
+    let mut bytes = 0;
     let n_steps = case.coupling_steps();
     while !live.is_empty() {
         let seas: Vec<&Waves> = live.iter().map(|m| &m.coupled.waves).collect();
@@ -234,6 +234,7 @@ pub fn run_gpu_batch(
             ..Default::default()
         };
         let backend = factory::gpu_backend(case, st, live.len(), Water::Each(&seas), ctx.clone(), opts)?;
+        bytes = backend.bytes_per_realization();
         let mut batch = CoupledBatch::new(case, live.iter().map(|m| &m.coupled).collect(), Box::new(backend));
         let mut sinks: Vec<Sink> = live
             .iter()
@@ -283,18 +284,16 @@ pub fn run_gpu_batch(
                 let rec = sink.finish(m, simulated, Some(relabel(e, m.index).to_string()), &name);
                 write_json(&record_path(dir, m.index), &rec)?;
                 progress.update(0, 1);
-                out.push(rec);
             }
             None => {
                 for (m, sink) in live.iter().zip(sinks) {
                     let rec = sink.finish(m, simulated, None, &name);
                     write_json(&record_path(dir, m.index), &rec)?;
-                    out.push(rec);
                 }
                 progress.update((n_steps - reported) * live.len(), live.len());
                 live.clear();
             }
         }
     }
-    Ok(out)
+    Ok(bytes)
 }

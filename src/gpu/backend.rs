@@ -5,9 +5,11 @@
 
 use super::chunk::{self, Chunk, ChunkSpec, Shared};
 use super::context::GpuContext;
+use super::groups::{make_groups, Group};
 use super::layout::{self, GlobalValues};
 use super::pipelines::Pipelines;
 use super::precision::Precision;
+use super::seas::Seas;
 use super::shaders;
 use crate::backend::{DeviceTimings, LineBackend};
 use crate::line::kernel::EndForces;
@@ -101,49 +103,6 @@ pub(super) struct Config {
     pub strips: usize,
 }
 
-/// The seas on the device: per sea a header (direction cos, sin, depth, ramp time) and its
-/// components (amplitude, omega, k, phase at t = 0), with the epoch the uploaded phases are
-/// reduced to.
-pub(super) struct Seas {
-    pub rows: Vec<[f64; 4]>,
-    /// Rows per sea: its header and its components.
-    per_sea: usize,
-    pub current: V3,
-    pub epoch: f64,
-}
-
-impl Seas {
-    fn new(seas: &[&Waves]) -> Seas {
-        let rows = seas
-            .iter()
-            .flat_map(|w| {
-                std::iter::once([w.direction.0, w.direction.1, w.depth, w.ramp])
-                    .chain(w.components.iter().map(|c| [c.amplitude, c.omega, c.k, c.phase]))
-            })
-            .collect();
-        Seas {
-            rows,
-            per_sea: 1 + seas[0].components.len(),
-            current: seas[0].current,
-            epoch: 0.0,
-        }
-    }
-
-    /// The rows with the phases at `epoch` reduced modulo 2 pi in f64 (`wave_components` in
-    /// kinematics.wgsl, airy_at).
-    pub fn rows_at(&self, epoch: f64) -> impl Iterator<Item = [f64; 4]> + '_ {
-        let tau = 2.0 * std::f64::consts::PI;
-        let per_sea = self.per_sea;
-        self.rows.iter().enumerate().map(move |(i, r)| {
-            if i % per_sea == 0 {
-                *r
-            } else {
-                [r[0], r[1], r[2], (r[3] - r[1] * epoch).rem_euclid(tau)]
-            }
-        })
-    }
-}
-
 /// Host-side buffers reused every step, so that a step allocates nothing.
 #[derive(Default)]
 pub(super) struct Scratch {
@@ -151,20 +110,6 @@ pub(super) struct Scratch {
     pub globals: Vec<u8>,
     pub components: Vec<u8>,
 }
-
-/// Chunks submitted and completed together, with the buffer their outputs are read back into
-/// and the submission in flight.
-pub(super) struct Group {
-    /// Its chunks (indices) and its realizations.
-    pub chunks: std::ops::Range<usize>,
-    pub realizations: std::ops::Range<usize>,
-    pub readback: wgpu::Buffer,
-    pub size: u64,
-    pub pending: Option<(wgpu::SubmissionIndex, Pending)>,
-}
-
-/// The readback's map result, when it arrives.
-pub(super) type Pending = std::sync::mpsc::Receiver<Result<(), wgpu::BufferAsyncError>>;
 
 /// The device buffers of the batch.
 pub(super) struct Buffers {
@@ -199,6 +144,8 @@ pub struct GpuBackend {
     pub(super) step_t_kin: f64,
     pub(super) stepping: bool,
     pub(super) strips_for: bool,
+    /// Device bytes per realization ([`chunk::bytes_per_realization`]).
+    pub(super) bytes_each: u64,
     pub timings: GpuTimings,
 }
 
@@ -281,41 +228,6 @@ fn choose_kernel(
     }
 }
 
-/// `count` groups of consecutive chunks (as even in realizations as the chunks allow), each
-/// with its readback buffer; sets each chunk's offset in it.
-fn make_groups(dev: &wgpu::Device, chunks: &mut [Chunk], count: usize, prec: Precision) -> Vec<Group> {
-    let total: usize = chunks.iter().map(|c| c.realizations).sum();
-    let count = count.clamp(1, chunks.len().max(1));
-    let mut groups = Vec::with_capacity(count);
-    let (mut c0, mut r0) = (0, 0);
-    for g in 0..count {
-        // Chunks until this group's share of the realizations is reached.
-        let target = total * (g + 1) / count;
-        let (mut c1, mut r1, mut size) = (c0, r0, 0u64);
-        while c1 < chunks.len() && (r1 < target || c1 == c0) && chunks.len() - c1 > count - g - 1 {
-            chunks[c1].readback_offset = size;
-            size += chunks[c1].readback_bytes(prec);
-            r1 += chunks[c1].realizations;
-            c1 += 1;
-        }
-        let readback = dev.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("readback"),
-            size: size.max(256),
-            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        groups.push(Group {
-            chunks: c0..c1,
-            realizations: r0..r1,
-            readback,
-            size: size.max(256),
-            pending: None,
-        });
-        (c0, r0) = (c1, r1);
-    }
-    groups
-}
-
 impl GpuBackend {
     /// A backend for `state` (any number of realizations of `sys`) on `ctx`, in `seas` (one for
     /// all realizations or one each).
@@ -386,6 +298,9 @@ impl GpuBackend {
             sea_per_realization: seas.len() > 1,
             strips: strips.len(),
         };
+        let bytes_each = chunk::bytes_per_realization(&sys, &spec, seas.len() > 1);
+        // Out of memory is an error naming the batch, not a lost device.
+        let scope = ctx.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
         let mut chunks = Vec::new();
         let mut first = 0;
         while first < realizations {
@@ -405,6 +320,16 @@ impl GpuBackend {
             first += nr;
         }
         let groups = make_groups(&ctx.device, &mut chunks, groups, prec);
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(gpu_err(
+                format!(
+                    "{} is out of memory for {realizations} realizations ({:.1} MB at {bytes_each} B each): {e}",
+                    ctx.adapter.name,
+                    (realizations as u64 * bytes_each) as f64 / 1e6
+                ),
+                "run a smaller batch: vfmoor ensemble --batch (or [ensemble] batch), or fewer --realizations",
+            ));
+        }
         ctx.check()?;
         let mut b = GpuBackend {
             scratch: Scratch {
@@ -429,6 +354,7 @@ impl GpuBackend {
                 strips: strips.len(),
             },
             buffers: Buffers { shared, chunks, groups },
+            bytes_each,
             step_t0: 0.0,
             step_t_kin: 0.0,
             stepping: false,
@@ -453,6 +379,11 @@ impl GpuBackend {
     /// The kernel in use.
     pub fn kernel(&self) -> Kernel {
         self.config.kernel
+    }
+
+    /// Device bytes per realization: its buffers' share of the batch.
+    pub fn bytes_per_realization(&self) -> u64 {
+        self.bytes_each
     }
 
     /// Number of chunks the realizations were split into.

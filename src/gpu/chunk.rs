@@ -333,6 +333,22 @@ pub fn out_bytes(line_instances: u32, strip_sums: u32, prec: Precision) -> u64 {
     (line_instances as u64 + strip_sums as u64) * 2 * layout::vec4_size(prec)
 }
 
+/// Device bytes one realization of a batch takes: its nodes (state, and the held kinematics
+/// with waves), elements, fairlead and strip-frame uploads, outputs and their readback, and its
+/// own sea's components (`own_sea`). The shared buffers (line parameters, references, globals)
+/// are a few kilobytes per batch.
+pub fn bytes_per_realization(sys: &MooringSystem, spec: &ChunkSpec, own_sea: bool) -> u64 {
+    let v4 = layout::vec4_size(spec.prec);
+    let npr = sys.nodes_per_realization() as u64;
+    let epr = sys.elems_per_realization() as u64;
+    let lines = sys.lines.len() as u64;
+    let strips = (spec.strips > 0) as u64;
+    let kin = if spec.wave_count > 0 { 2 * npr } else { 0 };
+    let sea = if own_sea { spec.wave_count as u64 + 1 } else { 0 };
+    let out = 2 * (lines + strips);
+    v4 * (2 * npr + 2 * epr + kin + fair_rows(lines as u32, strips as u32) + 2 * out + sea)
+}
+
 /// Records of the uploaded `fair` buffer: three per line (the fairlead's displacement at t_n and
 /// t_{n+1}, its path's curvature) and three per realization whose strips are summed (its frame).
 pub fn fair_rows(line_instances: u32, strip_sums: u32) -> u64 {

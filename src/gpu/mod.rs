@@ -3,18 +3,21 @@
 //!
 //! - [`context`]: the adapter, device and queue, shared, with the compiled pipelines cached;
 //! - [`pipelines`]: the kernels and their bind group layout, compiled once per precision;
-//! - [`chunk`]: the buffers of the batch, shared and per chunk of realizations;
+//! - [`chunk`]: the buffers of the batch, shared and per chunk of realizations; [`groups`]: the
+//!   chunks submitted and completed apart;
 //! - [`backend`]: the [`crate::backend::LineBackend`] over them; [`step`] its step and readback;
-//! - [`precision`]: f32 or f64;
+//! - [`precision`]: f32 or f64; [`seas`]: the seas' components as the device holds them;
 //! - [`layout`]: host mirrors of the WGSL structs; [`shaders`]: the sources and shared constants;
 //! - [`terms`]: one WGSL term per test case, to compare each with its CPU twin.
 
 pub mod backend;
 pub mod chunk;
 pub mod context;
+pub mod groups;
 pub mod layout;
 pub mod pipelines;
 pub mod precision;
+pub mod seas;
 pub mod shaders;
 pub mod step;
 pub mod terms;

@@ -4,6 +4,7 @@
 
 use super::kinematics::{gyroscopic_moment, l_dot, l_matrix, skew, t_gb};
 use super::mass::MassProperties;
+pub use super::morison::Strip;
 use super::morison::{load_from_sums, submerged, StripConst, StripFrame, StripSums};
 use crate::kinematics::WaterKinematics;
 use crate::vec3::V3;
@@ -24,19 +25,6 @@ pub enum WaveKinematics {
     /// displacement times the kinematics' gradient, which has a mean: a drift) without the
     /// others (free surface, convective acceleration, second-order potential).
     Displaced,
-}
-
-/// A Morison strip on the spar axis (body z).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Strip {
-    /// Strip centre height on the axis [m], body frame.
-    pub z: f64,
-    /// Length [m].
-    pub length: f64,
-    /// Diameter [m].
-    pub diameter: f64,
-    pub cd: f64,
-    pub ca: f64,
 }
 
 /// Rotor and aerodynamic thrust.

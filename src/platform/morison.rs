@@ -4,9 +4,21 @@
 //! into the body-frame load ([`load_from_sums`]). WGSL twin of [`StripSums::add`]: `strips_pass` in
 //! shaders/step.wgsl with `strip_force` in shaders/strips.wgsl.
 
-use super::model::Strip;
 use crate::vec3::V3;
 use nalgebra::{Matrix3, Vector3, Vector6};
+
+/// A Morison strip on the spar axis (body z).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Strip {
+    /// Strip centre height on the axis [m], body frame.
+    pub z: f64,
+    /// Length [m].
+    pub length: f64,
+    /// Diameter [m].
+    pub diameter: f64,
+    pub cd: f64,
+    pub ca: f64,
+}
 
 /// The platform's axis and motion as its strips see them, in the global frame: the strip at
 /// height z on the axis is at `origin + z axis` and moves at `velocity + z spin`.
