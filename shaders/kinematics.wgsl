@@ -72,13 +72,11 @@ fn exp_r(x: real) -> real {
 }
 
 // cosh(k (z + h)) / sinh(k h) and sinh(k (z + h)) / sinh(k h) as in Waves::orbital
-// (src/waves.rs): (E +- e^{-2kh} / E) / (1 - e^{-2kh}) with E = e^{k z}, exact and free of
-// overflow. (The CPU also stops summing once the remaining components are below 1e-14; the GPU
-// sums them all.)
-fn depth_factors(k: real, z: real, h: real) -> vec2<real> {
+// (src/waves/mod.rs): (E +- e^{-2kh} / E) / (1 - e^{-2kh}) with E = e^{k z}, exact and free of
+// overflow; e^{-2kh} and 1 / (1 - e^{-2kh}) are the component's constants from the host. (The
+// CPU also stops summing once the remaining components are below 1e-14; the GPU sums them all.)
+fn depth_factors(k: real, z: real, e2kh: real, c_inv: real) -> vec2<real> {
     let e = exp_r(k * z);
-    let e2kh = exp_r(-2.0 * k * h);
-    let c_inv = 1.0 / (1.0 - e2kh);
     if (e <= 0.0) {
         return vec2<real>(0.0, 0.0);
     }
@@ -87,8 +85,9 @@ fn depth_factors(k: real, z: real, h: real) -> vec2<real> {
 }
 
 // One sea, at wave_components[base]: a header (direction cos, sin, water depth, ramp time [s])
-// and `count` components: amplitude [m], omega [rad/s], k [rad/m], phase [rad] at the sea's
-// epoch (phi - omega t_e, reduced modulo 2 pi on the host). `tw` = (t - t_e, t): the phase at t is
+// and `count` components of two records each: amplitude x omega [m/s], omega [rad/s], k [rad/m],
+// phase [rad] at the sea's epoch (phi - omega t_e, reduced modulo 2 pi on the host); e^{-2kh},
+// 1 / (1 - e^{-2kh}) (src/gpu/seas.rs). `tw` = (t - t_e, t): the phase at t is
 // phase - omega (t - t_e), with t - t_e kept short so that f32 never sees a large time.
 fn airy_at(pos: vec3<real>, count: u32, base: u32, tw: vec2<real>) -> WaterKin {
     // Components are bound by the module that includes this file (step.wgsl, terms.wgsl).
@@ -104,11 +103,12 @@ fn airy_at(pos: vec3<real>, count: u32, base: u32, tw: vec2<real>) -> WaterKin {
     var ah = real(0.0);
     var aw = real(0.0);
     for (var j = 0u; j < count; j++) {
-        var c = wave_components[base + 1u + j];
+        var c = wave_components[base + 1u + 2u * j];
+        let d = wave_components[base + 2u + 2u * j];
         c.w = c.w - c.y * tw.x;
-        let f = depth_factors(c.z, pos.z, field.z);
+        let f = depth_factors(c.z, pos.z, d.x, d.y);
         let sc = sin_cos_r(c.z * s + c.w);
-        let aw1 = c.x * c.y;
+        let aw1 = c.x;
         uh = uh + aw1 * f.x * sc.y;
         w = w + aw1 * f.y * sc.x;
         ah = ah + aw1 * c.y * f.x * sc.x;

@@ -309,7 +309,7 @@ fn kinematics_pass(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_w
     }
     let pos = vec3<real>(node_ref.x + d.x, node_ref.y + d.y, node_ref.z + d.z + globals.seabed_z);
     let r = counts.first_realization + gn / counts.nodes_per_realization;
-    let base = r * counts.sea_per_realization * (counts.wave_count + 1u);
+    let base = r * counts.sea_per_realization * (2u * counts.wave_count + 1u);
     let w = airy_at(pos, counts.wave_count, base, vec2<real>(globals.wave_dt, globals.wave_t));
     kin[2u * gn] = vec4<real>(w.velocity + globals.current.xyz, 0.0);
     kin[2u * gn + 1u] = vec4<real>(w.acceleration, 0.0);
@@ -321,6 +321,12 @@ fn kinematics_pass(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_w
 // written to `out` after the end forces. The strips follow the element references in `refs`
 // (rest position, z relative to the seabed, and height; inertia and drag constants), the frames
 // the fairleads in `fair` (axis and O_t height, spin, velocity).
+//
+// The strips rest on the vertical through the origin (k s = 0), so a component's time phasor is
+// the same for all of them: the workgroup computes each component's once per step, a tile of
+// WG_SIZE components at a time in workgroup memory, and every strip sums its depth profile
+// against them (as src/waves/fixed_points.rs does on the host), instead of a sin and cos per
+// strip and component.
 var<workgroup> strip_f: array<vec4<real>, WG_SIZE>;
 var<workgroup> strip_g: array<vec4<real>, WG_SIZE>;
 
@@ -331,26 +337,67 @@ fn strips_pass(
     @builtin(num_workgroups) nwg: vec3<u32>,
 ) {
     let rl = wid.x + wid.y * nwg.x;
+    let live = rl < counts.realizations;
+    let rc = min(rl, counts.realizations - 1u);
+    let fb = 3u * counts.line_instances + 3u * rc;
+    let frame = StripFrame(fair[fb].xyz, fair[fb + 1u].xyz, fair[fb + 2u].xyz, fair[fb].w);
+    let base = (counts.first_realization + rc) * counts.sea_per_realization * (2u * counts.wave_count + 1u);
+    let field = wave_components[base];
+    let tw = vec2<real>(globals.wave_dt, globals.wave_t);
+    // Ramp (CPU twin: Waves::ramp_factor), as in airy_at.
+    var ramp = real(1.0);
+    if (field.w > 0.0 && tw.y < field.w) {
+        ramp = 0.5 * (1.0 - sin_cos_r(3.14159265358979323846 * tw.y / field.w).y);
+    }
+    let s0 = counts.nodes_per_realization + counts.elems_per_realization;
     var sf = vec3<real>(0.0, 0.0, 0.0);
     var sg = vec3<real>(0.0, 0.0, 0.0);
-    if (rl < counts.realizations) {
-        let fb = 3u * counts.line_instances + 3u * rl;
-        let frame = StripFrame(fair[fb].xyz, fair[fb + 1u].xyz, fair[fb + 2u].xyz, fair[fb].w);
-        let r = counts.first_realization + rl;
-        let base = r * counts.sea_per_realization * (counts.wave_count + 1u);
-        let s0 = counts.nodes_per_realization + counts.elems_per_realization;
-        for (var s = li; s < counts.strips; s += WG_SIZE) {
-            let a = refs[s0 + 2u * s];
-            let k = refs[s0 + 2u * s + 1u];
-            if (submerged(frame, a.w)) {
-                let pos = vec3<real>(a.x, a.y, a.z + globals.seabed_z);
-                let w = airy_at(pos, counts.wave_count, base, vec2<real>(globals.wave_dt, globals.wave_t));
-                let fi = strip_force(frame, a.w, k.x, k.y, w.velocity + globals.current.xyz, w.acceleration);
-                sf = sf + fi;
-                sg = sg + fi * a.w;
+    for (var sb = 0u; sb < counts.strips; sb += WG_SIZE) {
+        let s = sb + li;
+        let sc = min(s, counts.strips - 1u);
+        let a = refs[s0 + 2u * sc];
+        let kc = refs[s0 + 2u * sc + 1u];
+        let z = a.z + globals.seabed_z;
+        var uh = real(0.0);
+        var w = real(0.0);
+        var ah = real(0.0);
+        var aw = real(0.0);
+        for (var j0 = 0u; j0 < counts.wave_count; j0 += WG_SIZE) {
+            workgroupBarrier();
+            let j = j0 + li;
+            if (j < counts.wave_count) {
+                // (a w cos th, a w sin th, a w^2 sin th, a w^2 cos th), th = phase - w t; k and the
+                // depth constants.
+                let c = wave_components[base + 1u + 2u * j];
+                let d = wave_components[base + 2u + 2u * j];
+                let th = sin_cos_r(c.w - c.y * tw.x);
+                strip_f[li] = vec4<real>(c.x * th.y, c.x * th.x, c.x * c.y * th.x, c.x * c.y * th.y);
+                strip_g[li] = vec4<real>(c.z, d.x, d.y, 0.0);
+            }
+            workgroupBarrier();
+            let n = min(WG_SIZE, counts.wave_count - j0);
+            // None above the still-water level at rest (airy_at), nor where the strip is dry.
+            if (z <= 0.0 && live && s < counts.strips && submerged(frame, a.w)) {
+                for (var q = 0u; q < n; q++) {
+                    let p = strip_f[q];
+                    let dd = strip_g[q];
+                    let f = depth_factors(dd.x, z, dd.y, dd.z);
+                    uh = uh + p.x * f.x;
+                    w = w + p.y * f.y;
+                    ah = ah + p.z * f.x;
+                    aw = aw - p.w * f.y;
+                }
             }
         }
+        if (live && s < counts.strips && submerged(frame, a.w)) {
+            let u = vec3<real>(uh * field.x, uh * field.y, w) * ramp + globals.current.xyz;
+            let du = vec3<real>(ah * field.x, ah * field.y, aw) * ramp;
+            let fi = strip_force(frame, a.w, kc.x, kc.y, u, du);
+            sf = sf + fi;
+            sg = sg + fi * a.w;
+        }
     }
+    workgroupBarrier();
     strip_f[li] = vec4<real>(sf, 0.0);
     strip_g[li] = vec4<real>(sg, 0.0);
     workgroupBarrier();
@@ -361,7 +408,7 @@ fn strips_pass(
         }
         workgroupBarrier();
     }
-    if (li == 0u && rl < counts.realizations) {
+    if (li == 0u && live) {
         out[2u * counts.line_instances + 2u * rl] = strip_f[0];
         out[2u * counts.line_instances + 2u * rl + 1u] = strip_g[0];
     }

@@ -138,7 +138,8 @@ fn a_laid_chain_holds_until_the_pull_reaches_mu_times_its_wet_weight() {
 fn statics_with_friction_settle_as_fast_as_without() {
     // The single chain of cases/friction_chain.toml, 603 m of it on the seabed: dynamic
     // relaxation converges to the tolerance with friction in a pseudo time within 1.5x of the
-    // frictionless one (measured 8.8 s against 8.6 s at mu = 0.5, 9.5 s at mu = 1; the smoothed
+    // frictionless one (the required "of the order of", not a measured error: the ratio measured
+    // is 1.02 and 1.10) (measured 8.8 s against 8.6 s at mu = 0.5, 9.5 s at mu = 1; the smoothed
     // tanh law before stopped at the 1000 s limit unconverged), at the frictionless fairlead
     // tension within 0.03 % (measured 0.011 % and 0.006 %: friction holds the laid chain close to
     // where the catenary put it).
@@ -162,16 +163,17 @@ fn statics_with_friction_settle_as_fast_as_without() {
 
 #[test]
 fn friction_runs_the_same_on_the_gpu() {
-    // cases/friction_chain.toml for 60 s: the anchors ride in the GPU's node records; f64 within
-    // 1e-8 of each channel's largest value against the CPU, f32 within 0.5 % of the static
-    // fairlead tension.
+    // cases/friction_chain.toml for 60 s: the anchors ride in the GPU's node records. Measured on
+    // lavapipe against the CPU: f64 2.27e-5 N of 2.03e5 N on FairTen1 (1.1e-10 of the channel's
+    // largest value) and 1.1e-10 on AnchTen1, tolerance 3.5e-10 (3x); f32 57.7 N on FairTen1 and
+    // 0.03 N on AnchTen1, tolerance 300 N (5x: the f32 margin for other hardware, as the other
+    // GPU runs).
     let Some(ctx) = gpu() else { return };
     let tmp = tempfile::tempdir().unwrap();
     let sets = ["simulation.duration=60"];
     let cpu = tmp.path().join("cpu");
     run_case("friction_chain.toml", &sets, &cpu);
     let c = case("friction_chain.toml", &sets);
-    let static_t = vfmoor::drive::initial_statics(&c).unwrap().lines[0].fairlead_tension;
     for prec in [vfmoor::gpu::Precision::F64, vfmoor::gpu::Precision::F32] {
         if prec == vfmoor::gpu::Precision::F64 && !ctx.adapter.shader_f64 {
             continue;
@@ -187,8 +189,8 @@ fn friction_runs_the_same_on_the_gpu() {
             let worst = a.iter().zip(&b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
             println!("{ch} {prec}: worst {worst:.3e} N of {scale:.3e} N");
             match prec {
-                vfmoor::gpu::Precision::F64 => assert!(worst < 1e-8 * scale),
-                vfmoor::gpu::Precision::F32 => assert!(worst < 5e-3 * static_t),
+                vfmoor::gpu::Precision::F64 => assert!(worst < 3.5e-10 * scale),
+                vfmoor::gpu::Precision::F32 => assert!(worst < 300.0, "{worst} N"),
             }
         }
     }

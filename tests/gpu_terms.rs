@@ -296,18 +296,11 @@ fn wave_kinematics_match_cpu() {
     // vfmoor::waves::Waves at nodes from the surface to the seabed, 200 JONSWAP components.
     let Some(ctx) = gpu() else { return };
     let p = oc3_line();
-    // Ramped (t inside the 2000 s ramp), phases at an epoch 14.5 s before t as the backend keeps
-    // them: header (direction, depth, ramp time), then the components.
+    // Ramped (t inside the 2000 s ramp), phases at an epoch 14.5 s before t, in the records the
+    // backend uploads (src/gpu/seas.rs).
     let waves = vfmoor::waves::Waves::jonswap(6.0, 10.0, 3.3, 200, 5, 30.0, 320.0, 9.80665, 2000.0, V3::ZERO);
     let (t, epoch) = (1234.5, 1220.0);
-    let tau = 2.0 * std::f64::consts::PI;
-    let mut comps: Vec<[f64; 4]> = vec![[waves.direction.0, waves.direction.1, 320.0, waves.ramp]];
-    comps.extend(
-        waves
-            .components
-            .iter()
-            .map(|c| [c.amplitude, c.omega, c.k, (c.phase - c.omega * epoch).rem_euclid(tau)]),
-    );
+    let comps: Vec<[f64; 4]> = vfmoor::gpu::seas::Seas::new(&[&waves]).rows_at(epoch).collect();
     let mut rng = Rng(6);
     let cases: Vec<_> = (0..200)
         .map(|_| {

@@ -124,7 +124,9 @@ fn a_chain_in_a_regular_wave_matches_moordyn() {
 fn a_current_reaches_the_nodes_of_a_prescribed_run() {
     // 1 m/s along the line: towards the anchor (+x) the drag bows the suspended chain towards the
     // anchor, which slackens it, so the fairlead tension falls; towards the fairlead it rises.
-    // Measured: 57.58 kN still, 56.14 kN with +x, 59.04 kN with -x.
+    // Measured: 57.58 kN still, 56.14 kN with +x, 59.04 kN with -x. A check of the direction
+    // (the reference is the sign of the drag): each shift must exceed 500 N, a third of the
+    // measured 1.44 kN.
     let tmp = tempfile::tempdir().unwrap();
     let mean = |sets: &[&str], d: &str| {
         let t = run_to(
@@ -147,8 +149,8 @@ fn a_current_reaches_the_nodes_of_a_prescribed_run() {
 #[test]
 fn a_chain_in_a_regular_wave_runs_the_same_on_the_gpu() {
     // Measured on lavapipe: f64 1.7e-5 N (3e-10 of the tension), f32 57 N (0.1 % of it);
-    // tolerances f64 1e-9, f32 0.5 % of the static tension (the f32 tolerance of the other GPU
-    // runs, for other hardware).
+    // tolerances f64 1e-9 (3x), f32 0.5 % of the static tension (288 N: 5x, the f32 margin of
+    // the other GPU runs for other hardware).
     let Some(ctx) = gpu() else { return };
     let tmp = tempfile::tempdir().unwrap();
     let sets = ["simulation.duration=60"];

@@ -344,7 +344,7 @@ pub fn bytes_per_realization(sys: &MooringSystem, spec: &ChunkSpec, own_sea: boo
     let lines = sys.lines.len() as u64;
     let strips = (spec.strips > 0) as u64;
     let kin = if spec.wave_count > 0 { 2 * npr } else { 0 };
-    let sea = if own_sea { spec.wave_count as u64 + 1 } else { 0 };
+    let sea = if own_sea { 2 * spec.wave_count as u64 + 1 } else { 0 };
     let out = 2 * (lines + strips);
     v4 * (2 * npr + 2 * epr + kin + fair_rows(lines as u32, strips as u32) + 2 * out + sea)
 }
