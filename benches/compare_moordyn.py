@@ -6,8 +6,8 @@ What it does
 1. Creates (if missing) a virtual environment at ``target/moordyn-venv`` under the repository
    root, installs ``moordyn==2.7.2`` and ``numpy`` into it with pip, and re-executes itself with
    that environment's interpreter (same arguments).
-2. Writes a MoorDyn v2 input file, identical to ``shared/validation/oc3/moordyn_oc3_N30.dat``
-   (embedded below, so no ``shared/`` checkout is needed), to a temporary folder: OC3-Hywind,
+2. Writes a MoorDyn v2 input file, identical to ``tests/data/moordyn_oc3_N30.dat``
+   (embedded below), to a temporary folder: OC3-Hywind,
    three chains, 30 segments each, fairleads as Coupled points, dtM = 1 ms, RK2.
 3. Runs case (b) in MoorDyn through its Python API: from MoorDyn's static equilibrium
    (``moordyn.Init``), all three fairleads move x(t) = x0 + A sin(2 pi t / T), A = 5 m, T = 10 s,
@@ -35,7 +35,7 @@ vfmoor crate (nothing in Cargo.toml, the library, the binary or the tests needs 
 Coupling velocity: by default (``--velocity secant``) the velocity passed to ``moordyn.Step`` is
 (x(t+dtC) - x(t)) / dtC, so MoorDyn moves each fairlead along the straight line between the
 coupling-step positions, as vfmoor does (method.md section 3); this reproduces
-shared/validation/oc3/moordyn_case_b_T10_A5.csv to its rounding. With ``--velocity analytic``
+tests/data/moordyn_case_b_fairten.csv to its rounding. With ``--velocity analytic``
 the prescribed path jumps by about A w^2 dtC^2 / 2 (1e-4 m) at each coupling step.
 """
 
@@ -70,8 +70,8 @@ N_LINES = 3
 N_SEGMENTS = 30
 N_NODES = N_LINES * (N_SEGMENTS + 1)  # 93: MoorDyn has N+1 nodes per line, ends included
 
-# Reference numbers (shared/validation/oc3/moordyn_static.json and moordyn_case_b_summary.json,
-# MoorDyn 2.7.2 wheel), used for the sanity check printed at the end.
+# Reference numbers of MoorDyn 2.7.2 (its wheel) on this deck: the static fairlead tension and
+# case (b)'s steady statistics, used for the sanity check printed at the end.
 REF_STATIC_FAIRTEN1_N = 911480.6345488749
 REF_STEADY_FAIRTEN1_N = {
     "max": 1947094.1861908634,
@@ -81,7 +81,7 @@ REF_STEADY_FAIRTEN1_N = {
 }
 SANITY_TOL = 1e-3  # 0.1 %
 
-# Exactly shared/validation/oc3/moordyn_oc3_N30.dat.
+# Exactly tests/data/moordyn_oc3_N30.dat.
 MOORDYN_INPUT = """\
 --------------------- MoorDyn v2 Input File ------------------------------------
 OC3-Hywind mooring (Jonkman 2010, NREL/TP-500-47535 Table 5-1), written by refs/oc3_moordyn.py
@@ -567,7 +567,7 @@ def report(md, vf, args):
     checks = {"static FairTen1": (md["static_fairten_N"][0], REF_STATIC_FAIRTEN1_N)}
     for s in stat_names:
         checks[f"steady FairTen1 {s}"] = (md["steady"]["FairTen1"][s], REF_STEADY_FAIRTEN1_N[s])
-    print("\n### MoorDyn sanity check vs shared/validation/oc3 reference (tolerance 0.1 %)\n")
+    print("\n### MoorDyn sanity check vs the recorded MoorDyn 2.7.2 reference (tolerance 0.1 %)\n")
     print("| quantity | this run (kN) | reference (kN) | rel. diff (%) |\n| --- | ---: | ---: | ---: |")
     ok_all = True
     sanity = {}

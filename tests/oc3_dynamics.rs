@@ -1,5 +1,5 @@
-//! OC3 case (b) against MoorDyn 2.7.2 (tests/data/moordyn_case_b_fairten.csv, from
-//! shared/validation/oc3/moordyn_case_b_T10_A5.csv): all fairleads surge 5 m at 10 s from static
+//! OC3 case (b) against MoorDyn 2.7.2 (tests/data/moordyn_case_b_fairten.csv, MoorDyn's run of
+//! tests/data/moordyn_oc3_N30.dat): all fairleads surge 5 m at 10 s from static
 //! equilibrium, no ramp. Over t >= 50 s, the max, min, mean and std of every line's fairlead
 //! tension, and the RMS of the difference between the series, against MoorDyn's.
 //!

@@ -8,7 +8,7 @@ pub fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// A file under tests/data (copied from shared/validation so that a bare checkout has it).
+/// A file under tests/data (reference data kept in the repository, each with its source named).
 pub fn data(name: &str) -> PathBuf {
     root().join("tests/data").join(name)
 }
