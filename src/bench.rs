@@ -267,6 +267,27 @@ pub struct EnsembleBenchRow {
     pub platform_us_per_step: f64,
     /// Device bytes per realization of a GPU batch.
     pub device_bytes_per_realization: Option<u64>,
+    /// The process's peak resident memory during the row above what it held before, per
+    /// realization (Linux; on a software adapter the device's buffers are in it too).
+    pub host_bytes_per_realization: Option<u64>,
+}
+
+/// Resident and peak resident memory of this process [bytes], from /proc/self/status (Linux).
+fn memory() -> Option<(u64, u64)> {
+    let s = std::fs::read_to_string("/proc/self/status").ok()?;
+    let kb = |key: &str| {
+        s.lines()
+            .find(|l| l.starts_with(key))
+            .and_then(|l| l.split_whitespace().nth(1))
+            .and_then(|v| v.parse::<u64>().ok())
+            .map(|v| v * 1024)
+    };
+    Some((kb("VmRSS:")?, kb("VmHWM:")?))
+}
+
+/// Resets the peak resident memory to the current one (Linux: `5` to /proc/self/clear_refs).
+fn reset_peak() -> bool {
+    std::fs::write("/proc/self/clear_refs", "5").is_ok()
 }
 
 /// Runs the coupled case as an ensemble of each size on each backend (and GPU precision and
@@ -305,7 +326,12 @@ pub fn ensemble_sweep(
                     groups: g,
                     ..crate::ensemble::EnsembleOptions::new(scratch.clone(), 0, n)
                 };
+                let before = reset_peak().then(memory).flatten();
                 let doc = crate::ensemble::run(case, &sets, &opts);
+                let host = match (before, memory()) {
+                    (Some((rss, _)), Some((_, peak))) => Some(peak.saturating_sub(rss) / n.max(1) as u64),
+                    _ => None,
+                };
                 let _ = std::fs::remove_dir_all(&scratch);
                 let run = doc?.run;
                 let steps = run.simulated_seconds / crate::case::Case::load(case, &sets)?.dt;
@@ -321,6 +347,7 @@ pub fn ensemble_sweep(
                     platform_us_per_step: run.split.map(|s| 1e6 * s.platform / steps.max(1.0)).unwrap_or(0.0),
                     split: run.split,
                     device_bytes_per_realization: run.device_bytes_per_realization,
+                    host_bytes_per_realization: host,
                 });
             }
         }
@@ -342,12 +369,13 @@ pub fn ensemble_sweep(
 /// its host work, uploads and the wait for the device), and the rest.
 pub fn ensemble_table(rows: &[EnsembleBenchRow]) -> String {
     let mut s = format!(
-        "{:<34} {:>5} {:>7} {:>6} {:>8} {:>9} {:>13} {:>7} {:>9} | {:>8} {:>7} {:>6} {:>8} {:>6} {:>6} {:>6}\n",
+        "{:<34} {:>5} {:>7} {:>6} {:>8} {:>9} {:>9} {:>13} {:>7} {:>9} | {:>8} {:>7} {:>6} {:>8} {:>6} {:>6} {:>6}\n",
         "backend",
         "prec",
         "reals",
         "groups",
         "dev kB/r",
+        "host kB/r",
         "wall [s]",
         "real-s per s",
         "gpu/cpu",
@@ -392,12 +420,15 @@ pub fn ensemble_table(rows: &[EnsembleBenchRow]) -> String {
             None => Default::default(),
         };
         s += &format!(
-            "{:<34} {:>5} {:>7} {:>6} {:>8} {:>9.2} {:>13.1} {:>7} {:>9.2} | {:>8} {:>7} {:>6} {:>8} {:>6} {:>6} {:>6}\n",
+            "{:<34} {:>5} {:>7} {:>6} {:>8} {:>9} {:>9.2} {:>13.1} {:>7} {:>9.2} | {:>8} {:>7} {:>6} {:>8} {:>6} {:>6} {:>6}\n",
             r.backend,
             r.precision,
             r.realizations,
             r.groups.map(|g| g.to_string()).unwrap_or_default(),
             r.device_bytes_per_realization
+                .map(|b| format!("{:.1}", b as f64 / 1e3))
+                .unwrap_or_default(),
+            r.host_bytes_per_realization
                 .map(|b| format!("{:.1}", b as f64 / 1e3))
                 .unwrap_or_default(),
             r.wall_seconds,

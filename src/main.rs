@@ -7,8 +7,6 @@ use vfmoor::backend::BackendChoice;
 use vfmoor::bench::{BenchLength, BenchPlan};
 use vfmoor::case::Case;
 use vfmoor::drive::{run, RunOptions};
-use vfmoor::ensemble::summary::GumbelFits;
-use vfmoor::ensemble::EnsembleDoc;
 use vfmoor::gpu::backend::Kernel;
 use vfmoor::gpu::Precision;
 use vfmoor::motion::Pose;
@@ -39,6 +37,24 @@ enum Cmd {
         /// Platform offset surge,sway,heave [m],roll,pitch,yaw [deg]; negative values as `--offset=-1,0,0,0,0,0`.
         #[arg(long, value_name = "S,S,H,R,P,Y", allow_hyphen_values = true)]
         offset: Option<String>,
+        /// Print JSON instead of a table.
+        #[arg(long)]
+        json: bool,
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        sets: Vec<String>,
+    },
+    /// The mooring's 6x6 stiffness at a pose, by central differences of static equilibria.
+    Stiffness {
+        case: PathBuf,
+        /// Platform pose surge,sway,heave [m],roll,pitch,yaw [deg] (default: the motion at t = 0).
+        #[arg(long, value_name = "S,S,H,R,P,Y", allow_hyphen_values = true)]
+        offset: Option<String>,
+        /// Step of the differences in translation [m].
+        #[arg(long, default_value_t = 2.0)]
+        step_m: f64,
+        /// Step of the differences in rotation [deg].
+        #[arg(long, default_value_t = 2.0)]
+        step_deg: f64,
         /// Print JSON instead of a table.
         #[arg(long)]
         json: bool,
@@ -228,47 +244,6 @@ fn parse_offset(s: &str) -> Result<[f64; 6]> {
 
 /// The headline of an ensemble: realizations, throughput, and per fairlead the most probable
 /// maximum and the damage per hour.
-fn print_ensemble(doc: &EnsembleDoc, out: &std::path::Path) {
-    let st = &doc.statistics;
-    let r = &st.realizations;
-    let opt = |v: Option<usize>| v.map(|x| x.to_string()).unwrap_or_else(|| "null".into());
-    println!(
-        "realizations {}..{}: {} completed, {} failed; {:.1} realization-seconds per wall second ({})",
-        opt(r.first),
-        opt(r.last),
-        r.completed,
-        r.failed,
-        doc.run.realization_seconds_per_wall_second,
-        doc.run.backend.as_deref().unwrap_or("merged shards")
-    );
-    if let Some(h) = &st.hs {
-        println!(
-            "  Hs from WaveElev: mean {:.3} m over {} realizations",
-            h.mean, h.realizations
-        );
-    }
-    for (name, m) in st.maxima.iter().filter(|(n, _)| n.starts_with("FairTen")) {
-        let (mpm, p90) = match &m.gumbel {
-            GumbelFits::Fitted { max_likelihood: g, .. } => (g.most_probable_maximum, g.p90),
-            GumbelFits::NoFit { .. } => (f64::NAN, f64::NAN),
-        };
-        let d = st.fatigue.get(name).map_or(f64::NAN, |f| f.mean_damage_per_hour);
-        println!(
-            "  {name}: {} maxima, mean {:.1} kN; Gumbel (ML) most probable {:.1} kN, p90 {:.1} kN; damage {:.3e} per hour",
-            m.samples,
-            m.mean / 1e3,
-            mpm / 1e3,
-            p90 / 1e3,
-            d
-        );
-    }
-    println!(
-        "results: {} and {}",
-        out.join("realizations.csv").display(),
-        out.join("ensemble.json").display()
-    );
-}
-
 fn real_main() -> Result<()> {
     let cli = Cli::parse();
     match cli.cmd {
@@ -292,6 +267,26 @@ fn real_main() -> Result<()> {
                 println!("{}", serde_json::to_string_pretty(&st)?);
             } else {
                 print!("{}", vfmoor::statics::describe(&st));
+            }
+        }
+        Cmd::Stiffness {
+            case,
+            offset,
+            step_m,
+            step_deg,
+            json,
+            sets,
+        } => {
+            let c = load_case(&case, &sets)?;
+            let dofs = match offset {
+                Some(s) => parse_offset(&s)?,
+                None => c.motion.dofs_at(0.0),
+            };
+            let k = vfmoor::statics::stiffness(&c.system, dofs, &c.water, &c.statics, step_m, step_deg)?;
+            if json {
+                println!("{}", serde_json::to_string_pretty(&k)?);
+            } else {
+                print!("{}", vfmoor::statics::describe_stiffness(&k));
             }
         }
         Cmd::Run {
@@ -363,7 +358,7 @@ fn real_main() -> Result<()> {
                 ..vfmoor::ensemble::EnsembleOptions::new(out.clone(), first, realizations)
             };
             let doc = vfmoor::ensemble::run(&case, &sets, &opts)?;
-            print_ensemble(&doc, &out);
+            print!("{}", doc.console_summary(&out));
         }
         Cmd::Convert { deck, out } => {
             let text = std::fs::read_to_string(&deck).with_context(|| format!("{}: cannot read", deck.display()))?;
@@ -381,7 +376,7 @@ fn real_main() -> Result<()> {
         }
         Cmd::Merge { dirs, out } => {
             let doc = vfmoor::ensemble::merge(&dirs, &out)?;
-            print_ensemble(&doc, &out);
+            print!("{}", doc.console_summary(&out));
         }
         Cmd::Plot {
             runs,

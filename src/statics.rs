@@ -278,3 +278,75 @@ pub fn describe(st: &Statics) -> String {
     let _ = writeln!(s, "platform load (global, about the reference point): Fx {:.1} N, Fy {:.1} N, Fz {:.1} N, Mx {:.1} N m, My {:.1} N m, Mz {:.1} N m", p[0], p[1], p[2], p[3], p[4], p[5]);
     s
 }
+/// The mooring's 6x6 stiffness at a pose: minus the change of the load on the platform per unit
+/// offset, by central differences of static equilibria (`vfmoor stiffness`).
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct Stiffness {
+    /// The pose [m, deg] and the steps of the differences [m] and [deg].
+    pub pose_dofs: [f64; 6],
+    pub step_m: f64,
+    pub step_deg: f64,
+    /// K[i][j] = -dF_i / dx_j: rows force x, y, z [N] and moment x, y, z [N m] about the
+    /// reference point, global; columns surge, sway, heave [m] and roll, pitch, yaw [rad].
+    pub k: [[f64; 6]; 6],
+}
+
+/// The stiffness of `sys` at `pose_dofs` by central differences of `step_m` [m] in translation and
+/// `step_deg` [deg] in rotation. A step of a few metres spans the touchdown's travel across a
+/// segment and averages out the ripple the discrete line's stiffness has there (OC3: K33 from
+/// +-0.1 m steps swings from 11.07e3 to 12.30e3 N/m between 30 and 45 segments).
+pub fn stiffness(
+    sys: &MooringSystem,
+    pose_dofs: [f64; 6],
+    water: &UniformCurrent,
+    opts: &StaticsOptions,
+    step_m: f64,
+    step_deg: f64,
+) -> Result<Stiffness, Error> {
+    let mut k = [[0.0; 6]; 6];
+    for j in 0..6 {
+        let step = if j < 3 { step_m } else { step_deg };
+        let unit = if j < 3 { 1.0 } else { 1f64.to_radians() };
+        let load = |sign: f64| -> Result<[f64; 6], Error> {
+            let mut d = pose_dofs;
+            d[j] += sign * step;
+            Ok(solve(sys, &Pose::from_dofs_deg(d), water, opts)?.platform_load)
+        };
+        let (plus, minus) = (load(1.0)?, load(-1.0)?);
+        for (i, row) in k.iter_mut().enumerate() {
+            row[j] = -(plus[i] - minus[i]) / (2.0 * step * unit);
+        }
+    }
+    Ok(Stiffness {
+        pose_dofs,
+        step_m,
+        step_deg,
+        k,
+    })
+}
+
+/// The stiffness as a table with the units of each block.
+pub fn describe_stiffness(s: &Stiffness) -> String {
+    let p = s.pose_dofs;
+    let mut out = format!(
+        "mooring stiffness at surge {} m, sway {} m, heave {} m, roll {} deg, pitch {} deg, yaw {} deg\n\
+         central differences of statics, steps {} m and {} deg; K = -dF/dx, global frame\n\
+         rows Fx Fy Fz [N] Mx My Mz [N m]; columns surge sway heave [m] roll pitch yaw [rad]\n",
+        p[0], p[1], p[2], p[3], p[4], p[5], s.step_m, s.step_deg
+    );
+    let names = ["Fx", "Fy", "Fz", "Mx", "My", "Mz"];
+    out += &format!(
+        "{:>4} {:>12} {:>12} {:>12} {:>12} {:>12} {:>12}\n",
+        "", "surge", "sway", "heave", "roll", "pitch", "yaw"
+    );
+    for (n, row) in names.iter().zip(&s.k) {
+        out += &format!("{n:>4}");
+        for v in row {
+            // No "-0" for an exact zero.
+            let v = if *v == 0.0 { 0.0 } else { *v };
+            out += &format!(" {v:>12.4e}");
+        }
+        out += "\n";
+    }
+    out
+}

@@ -398,3 +398,31 @@ fn unconverged_statics_are_said_for_coupled_runs_and_ensembles_too() {
         );
     }
 }
+
+#[test]
+fn stiffness_prints_the_6x6_that_matches_moorpy() {
+    // `vfmoor stiffness` of OC3 (cases/oc3_statics.toml, undisplaced, 2 m and 2 deg steps)
+    // against MoorPy's analytic 6x6 (tests/data/moorpy_static.json). Measured as in
+    // tests/oc3_statics.rs: diagonal within 0.30 %, K15 0.32 %; here the bounds, 1 % on
+    // the diagonal and 2 % off it, on the table's printed digits, and the JSON to the same.
+    let (ok, table, err) = vfmoor(&["stiffness", "cases/oc3_statics.toml"]);
+    assert!(ok, "{err}");
+    assert!(table.contains("rows Fx Fy Fz [N] Mx My Mz [N m]"), "{table}");
+    let (ok, json, err) = vfmoor(&["stiffness", "cases/oc3_statics.toml", "--json"]);
+    assert!(ok, "{err}");
+    let k: serde_json::Value = serde_json::from_str(&json).unwrap();
+    let m: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(data("moorpy_static.json")).unwrap()).unwrap();
+    let kref = &m["stiffness"]["K_analytic_moorpy_getCoupledStiffnessA"];
+    let at = |v: &serde_json::Value, i: usize, j: usize| v[i][j].as_f64().unwrap();
+    for i in [0, 1, 2, 3, 4, 5] {
+        let (a, b) = (at(&k["k"], i, i), at(kref, i, i));
+        println!("K{}{}: {a:.6e} vs MoorPy {b:.6e}", i + 1, i + 1);
+        assert!(rel(a, b) < 0.01, "K{}{}", i + 1, i + 1);
+    }
+    for (i, j) in [(0, 4), (4, 0), (1, 3), (3, 1)] {
+        let (a, b) = (at(&k["k"], i, j), at(kref, i, j));
+        println!("K{}{}: {a:.6e} vs MoorPy {b:.6e}", i + 1, j + 1);
+        assert!(rel(a, b) < 0.02, "K{}{}", i + 1, j + 1);
+    }
+}

@@ -84,22 +84,9 @@ fn stiffness_by_central_differences_matches_moorpy() {
     // crosses a node (K33 by +-0.1 m differences swings from 11.07e3 to 12.30e3 N/m between 30 and
     // 45 segments); a +-2 m difference spans most of a segment's touchdown travel and averages
     // the ripple out, as MoorPy's continuous catenary does exactly.
-    let delta = [2.0, 2.0, 2.0, 2.0, 2.0, 2.0];
-    let unit = [1.0, 1.0, 1.0, 1f64.to_radians(), 1f64.to_radians(), 1f64.to_radians()];
-    let column = |j: usize| {
-        let mut p = [0.0; 6];
-        p[j] = delta[j];
-        let plus = solve(&case, p).platform_load;
-        p[j] = -delta[j];
-        let minus = solve(&case, p).platform_load;
-        let mut c = [0.0; 6];
-        for i in 0..6 {
-            c[i] = -(plus[i] - minus[i]) / (2.0 * delta[j] * unit[j]);
-        }
-        c
-    };
-    let cols: Vec<[f64; 6]> = (0..6).map(column).collect();
-    let k = |i: usize, j: usize| cols[j][i];
+    // `vfmoor stiffness`'s function, at its default steps.
+    let ks = statics::stiffness(&case.system, [0.0; 6], &case.water, &case.statics, 2.0, 2.0).unwrap();
+    let k = |i: usize, j: usize| ks.k[i][j];
     // Measured: K11 0.241 %, K33 0.020 %, K44 0.296 %, K55 0.196 %, K66 0.037 %, K15 0.319 %
     // (the touchdown's stiffness ripple left by the +-2 m difference); tolerances 3x.
     for (i, tol) in [(0, 0.0075), (2, 0.0006), (3, 0.009), (4, 0.006), (5, 0.0012)] {

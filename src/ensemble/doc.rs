@@ -5,7 +5,7 @@ use super::files::{read_json, write_json};
 use super::plan::Plan;
 use super::plots;
 use super::record::Record;
-use super::summary::{self, Statistics};
+use super::summary::{self, GumbelFits, Statistics};
 use crate::output::write_atomic;
 use crate::Error;
 use serde::{Deserialize, Serialize};
@@ -94,6 +94,58 @@ pub struct EnsembleDoc {
 }
 
 impl EnsembleDoc {
+    /// What `vfmoor ensemble` and `vfmoor merge` print: the realizations, the backend, the sea's
+    /// Hs, and per fairlead line its maxima, Gumbel fit and fatigue damage, then where the
+    /// outputs went.
+    pub fn console_summary(&self, out: &std::path::Path) -> String {
+        use std::fmt::Write;
+        let doc = self;
+        let mut text = String::new();
+        let st = &doc.statistics;
+        let r = &st.realizations;
+        let opt = |v: Option<usize>| v.map(|x| x.to_string()).unwrap_or_else(|| "null".into());
+        let _ = writeln!(
+            text,
+            "realizations {}..{}: {} completed, {} failed; {:.1} realization-seconds per wall second ({})",
+            opt(r.first),
+            opt(r.last),
+            r.completed,
+            r.failed,
+            doc.run.realization_seconds_per_wall_second,
+            doc.run.backend.as_deref().unwrap_or("merged shards")
+        );
+        if let Some(h) = &st.hs {
+            let _ = writeln!(
+                text,
+                "  Hs from WaveElev: mean {:.3} m over {} realizations",
+                h.mean, h.realizations
+            );
+        }
+        for (name, m) in st.maxima.iter().filter(|(n, _)| n.starts_with("FairTen")) {
+            let (mpm, p90) = match &m.gumbel {
+                GumbelFits::Fitted { max_likelihood: g, .. } => (g.most_probable_maximum, g.p90),
+                GumbelFits::NoFit { .. } => (f64::NAN, f64::NAN),
+            };
+            let d = st.fatigue.get(name).map_or(f64::NAN, |f| f.mean_damage_per_hour);
+            let _ = writeln!(
+            text,
+                "  {name}: {} maxima, mean {:.1} kN; Gumbel (ML) most probable {:.1} kN, p90 {:.1} kN; damage {:.3e} per hour",
+                m.samples,
+                m.mean / 1e3,
+                mpm / 1e3,
+                p90 / 1e3,
+                d
+            );
+        }
+        let _ = writeln!(
+            text,
+            "results: {} and {}",
+            out.join("realizations.csv").display(),
+            out.join("ensemble.json").display()
+        );
+        text
+    }
+
     /// Reads an `ensemble.json`.
     pub fn read(path: &Path) -> Result<EnsembleDoc, Error> {
         read_json(path)

@@ -176,12 +176,7 @@ pub fn run_cpu(
         &mut batch,
         case,
         Rows::EveryStep,
-        &mut |r| {
-            let t = Instant::now();
-            let pushed = sink.push(r);
-            records += t.elapsed().as_secs_f64();
-            pushed
-        },
+        &mut |r| timed(&mut records, || sink.push(r)),
         &mut |n| {
             if n % PROGRESS_EVERY == 0 {
                 progress.update(n - reported, 0);
@@ -203,6 +198,14 @@ pub fn run_cpu(
     write_json(&record_path(dir, m.index), &rec)?;
     progress.update(case.coupling_steps().saturating_sub(reported), 1);
     Ok(rec)
+}
+
+/// `f()`, its wall time added to `seconds`.
+fn timed<T>(seconds: &mut f64, f: impl FnOnce() -> T) -> T {
+    let t = Instant::now();
+    let out = f();
+    *seconds += t.elapsed().as_secs_f64();
+    out
 }
 
 /// Runs `members` as one GPU batch and writes their records. A realization that goes non-finite
@@ -247,12 +250,7 @@ pub fn run_gpu_batch(
             &mut batch,
             case,
             Rows::EveryStep,
-            &mut |r| {
-                let t = Instant::now();
-                let pushed = sinks[r.realization].push(r);
-                records += t.elapsed().as_secs_f64();
-                pushed
-            },
+            &mut |r| timed(&mut records, || sinks[r.realization].push(r)),
             &mut |n| {
                 if n % PROGRESS_EVERY == 0 {
                     progress.update((n - reported) * n_live, 0);
