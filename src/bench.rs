@@ -268,7 +268,9 @@ pub struct EnsembleBenchRow {
     /// Device bytes per realization of a GPU batch.
     pub device_bytes_per_realization: Option<u64>,
     /// The process's peak resident memory during the row above what it held before, per
-    /// realization (Linux; on a software adapter the device's buffers are in it too).
+    /// realization (Linux; on a software adapter the device's buffers are in it too). Fixed
+    /// costs (opening the device, compiling its pipelines) are in it, so it falls with the batch
+    /// size; the difference of two sizes gives the cost of one realization.
     pub host_bytes_per_realization: Option<u64>,
 }
 
