@@ -136,10 +136,13 @@ import tempfile
 import time
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import moordyn_venv  # noqa: E402
+
 SCRIPT = Path(__file__).resolve()
 REPO = SCRIPT.parent.parent
-VENV = REPO / "target" / "moordyn-venv"
-MOORDYN_VERSION = "2.7.2"
+VENV = moordyn_venv.VENV
+MOORDYN_VERSION = moordyn_venv.MOORDYN_VERSION
 CASE_FILE = REPO / "cases" / "chain_regular_waves.toml"
 OUT_STEM = "moordyn_chain_regular_waves"
 
@@ -168,40 +171,8 @@ def parse_args(argv):
     return p.parse_args(argv)
 
 
-def venv_python() -> Path:
-    return VENV / ("Scripts/python.exe" if os.name == "nt" else "bin/python")
-
-
-def in_venv() -> bool:
-    try:
-        return Path(sys.prefix).resolve() == VENV.resolve()
-    except OSError:
-        return False
-
-
 def ensure_venv_and_reexec(argv):
-    """Create target/moordyn-venv with moordyn==2.7.2 + numpy and re-exec inside it."""
-    if in_venv():
-        return
-    if os.environ.get("VFMOOR_MOORDYN_REEXEC") == "1":
-        sys.exit(f"error: re-executed but sys.prefix={sys.prefix!r} is not {VENV}")
-    py = venv_python()
-    if not py.exists():
-        print(f"[setup] creating virtual environment {VENV}", file=sys.stderr)
-        VENV.parent.mkdir(parents=True, exist_ok=True)
-        subprocess.run([sys.executable, "-m", "venv", str(VENV)], check=True)
-    probe = ("import importlib.metadata as m, numpy, moordyn; "
-             f"raise SystemExit(0 if m.version('moordyn') == '{MOORDYN_VERSION}' else 1)")
-    ok = subprocess.run([str(py), "-c", probe], stdout=subprocess.DEVNULL,
-                        stderr=subprocess.DEVNULL).returncode == 0
-    if not ok:
-        print(f"[setup] pip install moordyn=={MOORDYN_VERSION} numpy into {VENV}", file=sys.stderr)
-        subprocess.run([str(py), "-m", "pip", "install", "--quiet", "--disable-pip-version-check",
-                        f"moordyn=={MOORDYN_VERSION}", "numpy"], check=True)
-    env = dict(os.environ, VFMOOR_MOORDYN_REEXEC="1")
-    sys.stdout.flush()
-    sys.stderr.flush()
-    os.execve(str(py), [str(py), str(SCRIPT), *argv], env)
+    moordyn_venv.ensure_venv_and_reexec(SCRIPT, argv)
 
 
 # --------------------------------------------------------------------------------------------
