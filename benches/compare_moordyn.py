@@ -54,12 +54,12 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-import moordyn_venv  # noqa: E402
+import moordyn_common  # noqa: E402
 
 SCRIPT = Path(__file__).resolve()
 REPO = SCRIPT.parent.parent
-VENV = moordyn_venv.VENV
-MOORDYN_VERSION = moordyn_venv.MOORDYN_VERSION
+VENV = moordyn_common.VENV
+MOORDYN_VERSION = moordyn_common.MOORDYN_VERSION
 
 # Case (b) definition.
 AMPLITUDE_M = 5.0
@@ -164,7 +164,7 @@ def parse_args(argv):
 
 
 def ensure_venv_and_reexec(argv):
-    moordyn_venv.ensure_venv_and_reexec(SCRIPT, argv)
+    moordyn_common.ensure_venv_and_reexec(SCRIPT, argv)
 
 
 # --------------------------------------------------------------------------------------------

@@ -137,12 +137,12 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-import moordyn_venv  # noqa: E402
+import moordyn_common  # noqa: E402
 
 SCRIPT = Path(__file__).resolve()
 REPO = SCRIPT.parent.parent
-VENV = moordyn_venv.VENV
-MOORDYN_VERSION = moordyn_venv.MOORDYN_VERSION
+VENV = moordyn_common.VENV
+MOORDYN_VERSION = moordyn_common.MOORDYN_VERSION
 CASE_FILE = REPO / "cases" / "chain_regular_waves.toml"
 OUT_STEM = "moordyn_chain_regular_waves"
 
@@ -172,7 +172,7 @@ def parse_args(argv):
 
 
 def ensure_venv_and_reexec(argv):
-    moordyn_venv.ensure_venv_and_reexec(SCRIPT, argv)
+    moordyn_common.ensure_venv_and_reexec(SCRIPT, argv)
 
 
 # --------------------------------------------------------------------------------------------
@@ -266,39 +266,11 @@ def moordyn_options(case, wavekin, dtm, ramp_t=None):
     return opts
 
 
-def fmt_num(v):
-    return v if isinstance(v, str) else (str(v) if isinstance(v, int) else repr(float(v)))
+fmt_num = moordyn_common.fmt_num
 
 
 def moordyn_input(case, options, title):
-    lt = case["line_type"]
-    ax, ay, az = case["anchor"]
-    fx, fy, fz = case["fairlead"]
-    opt_lines = "\n".join(f"{fmt_num(v)}  {name}" for v, name, _ in options)
-    return f"""\
---------------------- MoorDyn v2 Input File ------------------------------------
-{title}
-! written by benches/{SCRIPT.name} from {case['file']} (sha256 {case['sha256'][:12]})
------------------------ LINE TYPES ------------------------------------------
-TypeName   Diam    Mass/m     EA         BA/-zeta    EI         Cd     Ca     CdAx    CaAx
-(name)     (m)     (kg/m)     (N)        (N-s/-)     (N-m^2)    (-)    (-)    (-)     (-)
-{lt['name']}  {lt['d']!r}  {lt['m']!r}  {lt['EA']!r}  {lt['BA']!r}  {lt['EI']!r}  {lt['Cdn']!r}  {lt['Can']!r}  {lt['Cdt']!r}  {lt['Cat']!r}
----------------------- POINTS --------------------------------
-ID    Attachment  X        Y        Z      Mass   Volume  CdA    Ca
-(#)   (-)         (m)      (m)      (m)    (kg)   (m^3)   (m^2)  (-)
-1  Fixed  {ax!r}  {ay!r}  {az!r}  0  0  0  0
-2  Coupled  {fx!r}  {fy!r}  {fz!r}  0  0  0  0
----------------------- LINES --------------------------------------
-ID    LineType  AttachA  AttachB  UnstrLen  NumSegs  Outputs
-(#)   (name)    (#)      (#)      (m)       (-)      (-)
-1  {lt['name']}  1  2  {case['length']!r}  {case['segments']}  -
----------------------- OPTIONS -----------------------------------------
-{opt_lines}
----------------------- OUTPUTS -----------------------------------------
-FairTen1
-AnchTen1
-------------------------- need this line --------------------------------------
-"""
+    return moordyn_common.moordyn_input(case, options, title, SCRIPT.name)
 
 
 def wave_frequencies_text(case):
@@ -376,37 +348,10 @@ class AiryWave:
 # One MoorDyn run
 # --------------------------------------------------------------------------------------------
 
-class _Quiet:
-    """Send C/C++ stdout (fd 1) to a file while MoorDyn is chatty."""
-
-    def __init__(self, path, enabled):
-        self.path, self.enabled = path, enabled
-
-    def __enter__(self):
-        if not self.enabled:
-            return self
-        sys.stdout.flush()
-        self._fh = open(self.path, "ab")
-        self._saved = os.dup(1)
-        os.dup2(self._fh.fileno(), 1)
-        return self
-
-    def __exit__(self, *exc):
-        if not self.enabled:
-            return False
-        try:
-            import ctypes
-            ctypes.CDLL(None).fflush(None)
-        except Exception:
-            pass
-        os.dup2(self._saved, 1)
-        os.close(self._saved)
-        self._fh.close()
-        return False
+_Quiet = moordyn_common.Quiet
 
 
-def norm3(v):
-    return math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
+norm3 = moordyn_common.norm3
 
 
 def run_moordyn(case, name, wavekin, dtm, args, external=None, ramp_t=None, static_points=False):
@@ -504,11 +449,7 @@ def run_moordyn(case, name, wavekin, dtm, args, external=None, ramp_t=None, stat
 COLUMNS = ["time", "FairTen1", "AnchTen1", "FairFx1", "FairFy1", "FairFz1", "AnchSegTen1"]
 
 
-def stats(a):
-    import numpy as np
-    a = np.asarray(a, dtype=float)
-    return {"max": float(a.max()), "min": float(a.min()), "mean": float(a.mean()),
-            "std": float(a.std())}
+stats = moordyn_common.stats
 
 
 def window_stats(run, t_from=STATS_FROM_S):
@@ -540,11 +481,7 @@ def rms_diff_pct_of_std(ra, rb, t_from=STATS_FROM_S):
 
 
 def write_csv(path, run):
-    with open(path, "w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(COLUMNS)
-        for r in run["data"]:
-            w.writerow([repr(round(float(r[0]), 10))] + [repr(float(v)) for v in r[1:]])
+    moordyn_common.write_csv(path, run, COLUMNS)
 
 
 def run_summary(run):

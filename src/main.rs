@@ -244,6 +244,24 @@ fn parse_offset(s: &str) -> Result<[f64; 6]> {
 
 /// The headline of an ensemble: realizations, throughput, and per fairlead the most probable
 /// maximum and the damage per hour.
+/// The pose of `--offset`, else the motion's at t = 0 [m, deg].
+fn pose_dofs(c: &Case, offset: Option<String>) -> Result<[f64; 6]> {
+    match offset {
+        Some(s) => parse_offset(&s),
+        None => Ok(c.motion.dofs_at(0.0)),
+    }
+}
+
+/// `value` as pretty JSON with `--json`, else the table `text` gives.
+fn print_json_or<T: serde::Serialize>(json: bool, value: &T, text: impl FnOnce() -> String) -> Result<()> {
+    if json {
+        println!("{}", serde_json::to_string_pretty(value)?);
+    } else {
+        print!("{}", text());
+    }
+    Ok(())
+}
+
 fn real_main() -> Result<()> {
     let cli = Cli::parse();
     match cli.cmd {
@@ -258,16 +276,9 @@ fn real_main() -> Result<()> {
             sets,
         } => {
             let c = load_case(&case, &sets)?;
-            let dofs = match offset {
-                Some(s) => parse_offset(&s)?,
-                None => c.motion.dofs_at(0.0),
-            };
+            let dofs = pose_dofs(&c, offset)?;
             let st = vfmoor::statics::solve(&c.system, &Pose::from_dofs_deg(dofs), &c.water, &c.statics)?;
-            if json {
-                println!("{}", serde_json::to_string_pretty(&st)?);
-            } else {
-                print!("{}", vfmoor::statics::describe(&st));
-            }
+            print_json_or(json, &st, || vfmoor::statics::describe(&st))?;
         }
         Cmd::Stiffness {
             case,
@@ -278,16 +289,9 @@ fn real_main() -> Result<()> {
             sets,
         } => {
             let c = load_case(&case, &sets)?;
-            let dofs = match offset {
-                Some(s) => parse_offset(&s)?,
-                None => c.motion.dofs_at(0.0),
-            };
+            let dofs = pose_dofs(&c, offset)?;
             let k = vfmoor::statics::stiffness(&c.system, dofs, &c.water, &c.statics, step_m, step_deg)?;
-            if json {
-                println!("{}", serde_json::to_string_pretty(&k)?);
-            } else {
-                print!("{}", vfmoor::statics::describe_stiffness(&k));
-            }
+            print_json_or(json, &k, || vfmoor::statics::describe_stiffness(&k))?;
         }
         Cmd::Run {
             case,
