@@ -31,14 +31,16 @@ struct LineReal {
     // damping per unit contact area [Pa s/m]
     contact_area_share: real,
     shear_damping: real,
-    _pad1: real,
+    // buoyancy per length rho_w g A [N/m] (what a share above the surface loses)
+    buoyancy: real,
 }
 
 struct LineInfo {
     node_offset: u32,
     elem_offset: u32,
     segments: u32,
-    _pad: u32,
+    // bit 0: end A at a free point, bit 1: end B at a free point (the points pass steps them)
+    flags: u32,
 }
 
 struct Globals {
@@ -81,9 +83,11 @@ struct Counts {
     sea_per_realization: u32,
     // Morison strips per realization that strips_pass sums (0: the host sums them)
     strips: u32,
-    _pad0: u32,
-    _pad1: u32,
-    _pad2: u32,
+    // free points per realization and where their records start in refs (points_pass), and the
+    // out records per line (2, or 4 with the end positions of a network)
+    free_points: u32,
+    points_offset: u32,
+    out_stride: u32,
 }
 
 // Symmetric 3x3 matrix: diagonal (xx, yy, zz) and off-diagonal (xy, xz, yz).

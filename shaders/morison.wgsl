@@ -31,3 +31,29 @@ fn fluid_inertia_share(a_water: vec3<real>, e: vec3<real>, c: MorisonShare) -> v
     let normal = a_water - along;
     return normal * (c.displaced + c.added_normal) + along * (c.displaced + c.added_tangential);
 }
+
+// The coefficients of the `wet` fraction of the share (surface.wgsl). CPU twin:
+// MorisonShare::scaled.
+fn morison_scaled(c: MorisonShare, wet: real) -> MorisonShare {
+    return MorisonShare(c.drag_normal * wet, c.drag_tangential * wet, c.added_normal * wet, c.added_tangential * wet, c.displaced * wet);
+}
+
+// A node's load being summed: force [N] and 3x3 added mass [kg].
+struct NodeLoad {
+    force: vec3<real>,
+    added: Sym3,
+}
+
+// One element's share of the non-axial loads on one of its nodes (CPU twin:
+// hydro_weight_share in src/line/kernel.rs): drag, fluid inertia, half its weight (the part
+// above the surface in air) and half its added mass, the water's on the `wet` fraction.
+fn element_share(p: LineReal, e: vec3<real>, wet: real, v_rel: vec3<real>, a_water: vec3<real>, acc: NodeLoad) -> NodeLoad {
+    var c = morison_share(p);
+    if (wet < 1.0) {
+        c = morison_scaled(c, wet);
+    }
+    var f = acc.force + drag_share(v_rel, e, c);
+    f = f + fluid_inertia_share(a_water, e, c);
+    f.z = f.z - 0.5 * (p.wet_weight + (1.0 - wet) * p.buoyancy) * p.l0;
+    return NodeLoad(f, add_added_mass_share(acc.added, e, c));
+}

@@ -82,16 +82,13 @@ fn node_increment(p: LineReal, g: Globals, gn: u32, node_ref: vec4<real>, disp: 
     let pos = vec3<real>(node_ref.x + disp.x, node_ref.y + disp.y, gap + g.seabed_z);
     let w = node_water(g, gn, pos);
     let v_rel = w.velocity - v;
-    let c = morison_share(p);
-    var f = hi.xyz * hi.w - lo.xyz * lo.w;
-    f = f + drag_share(v_rel, lo.xyz, c) + drag_share(v_rel, hi.xyz, c);
-    f = f + fluid_inertia_share(w.acceleration, lo.xyz, c) + fluid_inertia_share(w.acceleration, hi.xyz, c);
-    // Two halves of the wet weight w l0.
-    f.z = f.z - 0.5 * p.wet_weight * p.l0 - 0.5 * p.wet_weight * p.l0;
-    let added = add_added_mass_share(add_added_mass_share(sym3_zero(), lo.xyz, c), hi.xyz, c);
+    let wet = wet_shares(p.l0, pos.z, lo.xyz, hi.xyz);
+    var load = NodeLoad(hi.xyz * hi.w - lo.xyz * lo.w, sym3_zero());
+    load = element_share(p, lo.xyz, wet.x, v_rel, w.acceleration, load);
+    load = element_share(p, hi.xyz, wet.y, v_rel, w.acceleration, load);
     let sb = seabed_force(gap, v, disp.xy - anchor, 2.0 * p.contact_area_share, p.shear_damping, seabed_params(g));
-    f = f + sb.force;
-    return NodeStep(central_difference_increment(incr, f, p.node_mass, added, p.xi, h), disp.xy - sb.ext);
+    let f = load.force + sb.force;
+    return NodeStep(central_difference_increment(incr, f, p.node_mass, load.added, p.xi, h), disp.xy - sb.ext);
 }
 
 // Where line instance `inst` (realization-major, then line) sits in the buffers.
@@ -227,6 +224,10 @@ fn nodes_pass(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgr
     let d4 = nodes[2u * gn];
     let i4 = nodes[2u * gn + 1u];
     let disp = d4.xyz;
+    // A free end is the points pass's.
+    if ((j == 0u && (info.flags & 1u) != 0u) || (j == n && (info.flags & 2u) != 0u)) {
+        return;
+    }
     if (j == 0u) {
         nodes[2u * gn + 1u] = vec4<real>(0.0, 0.0, 0.0, i4.w);
         return;
@@ -247,6 +248,71 @@ fn nodes_pass(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgr
     }
     nodes[2u * gn] = vec4<real>(x, s.anchor.x);
     nodes[2u * gn + 1u] = vec4<real>(s.incr, s.anchor.y);
+}
+
+// One substep of every free point of a network, after the nodes pass (CPU twin: step_network in
+// src/line/net_kernel.rs): its own loads, its lines' end shares from the elements pass, its
+// seabed contact, the central difference; the new state goes to every end node attached to it
+// (the first holds its friction anchor). Records in refs from counts.points_offset: per point
+// (mass, weight, buoyancy, drag), (added, displaced, seabed area, height), (shear damping,
+// attachments, first attachment, 0), then the attachments (line, end: 0 = A, 1 = B, 0, 0).
+fn attached_node(r: u32, at: vec4<real>) -> u32 {
+    let info = infos[u32(at.x)];
+    return r * counts.nodes_per_realization + info.node_offset + select(0u, info.segments, at.y > 0.5);
+}
+
+@compute @workgroup_size(WG_SIZE)
+fn points_pass(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let gp = gid.x + gid.y * nwg.x * WG_SIZE;
+    if (gp >= counts.realizations * counts.free_points) {
+        return;
+    }
+    let r = gp / counts.free_points;
+    let k = gp % counts.free_points;
+    let base = counts.points_offset + 3u * k;
+    let c0 = refs[base];
+    let c1 = refs[base + 1u];
+    let c2 = refs[base + 2u];
+    let pc = PointConst(c0.x, c0.y, c0.z, c0.w, c1.x, c1.y, c1.z, c1.w);
+    let n_att = u32(c2.y);
+    let first = counts.points_offset + 3u * counts.free_points + u32(c2.z);
+    let g = globals;
+    let gn0 = attached_node(r, refs[first]);
+    let ln0 = gn0 - r * counts.nodes_per_realization;
+    let d4 = nodes[2u * gn0];
+    let i4 = nodes[2u * gn0 + 1u];
+    let node_ref = refs[ln0];
+    let gap = node_ref.z + d4.z;
+    let pos = vec3<real>(node_ref.x + d4.x, node_ref.y + d4.y, gap + g.seabed_z);
+    let v = i4.xyz * g.inv_h;
+    let w = node_water(g, gn0, pos);
+    let own = point_load(pc, pos, v, w.velocity, w.acceleration);
+    var load = NodeLoad(own.force, Sym3(vec3<real>(own.added, own.added, own.added), vec3<real>(0.0, 0.0, 0.0)));
+    var mass = pc.mass;
+    var area = pc.seabed_area;
+    for (var a = 0u; a < n_att; a++) {
+        let at = refs[first + a];
+        let l = u32(at.x);
+        let info = infos[l];
+        let p = lines[l];
+        let is_b = at.y > 0.5;
+        let ge = r * counts.elems_per_realization + info.elem_offset + select(0u, info.segments - 1u, is_b);
+        load = end_share(p, elems[2u * ge + 1u], is_b, pos, v, w.velocity, w.acceleration, load);
+        mass = mass + 0.5 * p.node_mass;
+        area = area + p.contact_area_share;
+    }
+    let sb = seabed_force(gap, v, d4.xy - vec2<real>(d4.w, i4.w), area, c2.x, seabed_params(g));
+    let incr = central_difference_increment(i4.xyz, load.force + sb.force, mass, load.added, 0.0, g.h);
+    let disp = d4.xyz + incr;
+    if (!finite3(disp)) {
+        raise_flag(gn0, substep.m);
+    }
+    let anchor = d4.xy - sb.ext;
+    for (var a = 0u; a < n_att; a++) {
+        let gn = attached_node(r, refs[first + a]);
+        nodes[2u * gn] = vec4<real>(disp, anchor.x);
+        nodes[2u * gn + 1u] = vec4<real>(incr, anchor.y);
+    }
 }
 
 // Net forces at the ends of each line at the end of the coupling step (CPU twin: end_forces in
@@ -279,17 +345,28 @@ fn end_forces(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgr
     let gap = node_ref.z + dn.z;
     let pos = vec3<real>(node_ref.x + dn.x, node_ref.y + dn.y, gap + g.seabed_z);
     let w = node_water(g, nb + n, pos);
-    let c = morison_share(p);
-    var f = -(top.xyz * top.w);
-    f = f + drag_share(w.velocity - vn, top.xyz, c) + fluid_inertia_share(w.acceleration, top.xyz, c);
-    f.z = f.z - 0.5 * p.wet_weight * p.l0;
-    f = f + seabed_force(gap, vn, dn.xy - vec2<real>(dn4.w, in4.w), p.contact_area_share, p.shear_damping, seabed_params(g)).force;
-    // Bottom element.
-    let d_bot = refs[er].xyz + nodes[2u * (nb + 1u)].xyz - nodes[2u * nb].xyz;
+    let fb = end_share(p, top, true, pos, vn, w.velocity, w.acceleration, NodeLoad(vec3<real>(0.0, 0.0, 0.0), sym3_zero()));
+    let f = fb.force + seabed_force(gap, vn, dn.xy - vec2<real>(dn4.w, in4.w), p.contact_area_share, p.shear_damping, seabed_params(g)).force;
+    // Bottom element, and end A's node load as end B's.
+    let d04 = nodes[2u * nb];
+    let i04 = nodes[2u * nb + 1u];
+    let v0 = i04.xyz * inv_h;
+    let d_bot = refs[er].xyz + nodes[2u * (nb + 1u)].xyz - d04.xyz;
     var st_bot = elems[2u * eb].xy;
-    let bot = element_force(p, d_bot, nodes[2u * nb + 1u].xyz * inv_h, nodes[2u * (nb + 1u) + 1u].xyz * inv_h, &st_bot);
-    out[2u * inst] = vec4<real>(f, abs(bot.w));
-    out[2u * inst + 1u] = vec4<real>(bot.xyz * bot.w, top_tension);
+    let bot = element_force(p, d_bot, v0, nodes[2u * (nb + 1u) + 1u].xyz * inv_h, &st_bot);
+    let ref0 = refs[info.node_offset];
+    let gap0 = ref0.z + d04.z;
+    let pos0 = vec3<real>(ref0.x + d04.x, ref0.y + d04.y, gap0 + g.seabed_z);
+    let w0 = node_water(g, nb, pos0);
+    let fa = end_share(p, bot, false, pos0, v0, w0.velocity, w0.acceleration, NodeLoad(vec3<real>(0.0, 0.0, 0.0), sym3_zero()));
+    let f0 = fa.force + seabed_force(gap0, v0, d04.xy - vec2<real>(d04.w, i04.w), p.contact_area_share, p.shear_damping, seabed_params(g)).force;
+    let o = counts.out_stride * inst;
+    out[o] = vec4<real>(f, abs(bot.w));
+    out[o + 1u] = vec4<real>(f0, top_tension);
+    if (counts.out_stride == 4u) {
+        out[o + 2u] = vec4<real>(d04.xyz, 0.0);
+        out[o + 3u] = vec4<real>(dn, 0.0);
+    }
 }
 
 // Water kinematics at every node of the chunk at the current positions (after the substeps: the
@@ -409,7 +486,7 @@ fn strips_pass(
         workgroupBarrier();
     }
     if (li == 0u && live) {
-        out[2u * counts.line_instances + 2u * rl] = strip_f[0];
-        out[2u * counts.line_instances + 2u * rl + 1u] = strip_g[0];
+        out[counts.out_stride * counts.line_instances + 2u * rl] = strip_f[0];
+        out[counts.out_stride * counts.line_instances + 2u * rl + 1u] = strip_g[0];
     }
 }

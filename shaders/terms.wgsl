@@ -94,3 +94,51 @@ fn test_update(@builtin(global_invocation_id) gid: vec3<u32>) {
     let added = Sym3(test_in[b + 3u].xyz, test_in[b + 4u].xyz);
     test_out[c * OUT_STRIDE] = vec4<real>(central_difference_increment(test_in[b].xyz, test_in[b + 1u].xyz, s.x, added, s.y, s.z), 0.0);
 }
+
+// in: end element (e, tension + damping), (node position, 1 for end B), node velocity, water
+// velocity, water acceleration -> out: force, added mass diagonal, off-diagonal (end_share)
+@compute @workgroup_size(WG_SIZE)
+fn test_end_share(@builtin(global_invocation_id) gid: vec3<u32>) {
+    let c = gid.x;
+    if (c >= test_counts.cases) {
+        return;
+    }
+    let b = c * IN_STRIDE;
+    let x = test_in[b + 1u];
+    let l = end_share(lines[0], test_in[b], x.w > 0.5, x.xyz, test_in[b + 2u].xyz, test_in[b + 3u].xyz, test_in[b + 4u].xyz, NodeLoad(vec3<real>(0.0, 0.0, 0.0), sym3_zero()));
+    test_out[c * OUT_STRIDE] = vec4<real>(l.force, 0.0);
+    test_out[c * OUT_STRIDE + 1u] = vec4<real>(l.added.d, 0.0);
+    test_out[c * OUT_STRIDE + 2u] = vec4<real>(l.added.o, 0.0);
+}
+
+// in: (lower element's unit vector, node height), upper element's unit vector -> out: (wet
+// fractions of the two shares, 0, 0) (wet_shares)
+@compute @workgroup_size(WG_SIZE)
+fn test_wet_shares(@builtin(global_invocation_id) gid: vec3<u32>) {
+    let c = gid.x;
+    if (c >= test_counts.cases) {
+        return;
+    }
+    let b = c * IN_STRIDE;
+    let lo = test_in[b];
+    test_out[c * OUT_STRIDE] = vec4<real>(wet_shares(lines[0].l0, lo.w, lo.xyz, test_in[b + 1u].xyz), 0.0, 0.0);
+}
+
+// in: (mass, weight, buoyancy, drag), (added, displaced, height, 0), (position, a_w.x),
+// (velocity, a_w.y), (water velocity, a_w.z) -> out: (force, added mass) (point_load)
+@compute @workgroup_size(WG_SIZE)
+fn test_point(@builtin(global_invocation_id) gid: vec3<u32>) {
+    let c = gid.x;
+    if (c >= test_counts.cases) {
+        return;
+    }
+    let b = c * IN_STRIDE;
+    let k0 = test_in[b];
+    let k1 = test_in[b + 1u];
+    let x = test_in[b + 2u];
+    let v = test_in[b + 3u];
+    let u = test_in[b + 4u];
+    let pc = PointConst(k0.x, k0.y, k0.z, k0.w, k1.x, k1.y, 0.0, k1.z);
+    let l = point_load(pc, x.xyz, v.xyz, u.xyz, vec3<real>(x.w, v.w, u.w));
+    test_out[c * OUT_STRIDE] = vec4<real>(l.force, l.added);
+}

@@ -20,6 +20,20 @@ pub trait WaterKinematics: Send + Sync {
     }
 }
 
+impl<T: WaterKinematics> WaterKinematics for &T {
+    const ACCELERATES: bool = T::ACCELERATES;
+
+    #[inline(always)]
+    fn at(&self, x: V3, t: f64) -> (V3, V3) {
+        (**self).at(x, t)
+    }
+
+    #[inline(always)]
+    fn at_node(&self, node: usize, x: V3, t: f64) -> (V3, V3) {
+        (**self).at_node(node, x, t)
+    }
+}
+
 /// Kinematics held over a coupling step: evaluated once per node at the step's start (node
 /// positions held) and looked up by node index in every substep.
 #[derive(Clone, Copy, Debug)]

@@ -32,12 +32,7 @@ fn assert_names(msg: &str, file: &str, key: &str, hint: &str) {
 #[test]
 fn missing_key() {
     let text = oc3_text().replacen("length = 902.2\n", "", 1);
-    assert_names(
-        &error(&text, &[]),
-        "cases/bad.toml",
-        "lines[0].length",
-        "missing field `length`",
-    );
+    assert_names(&error(&text, &[]), "cases/bad.toml", "lines[0].length", "is missing");
 }
 
 #[test]

@@ -13,6 +13,7 @@ mod common;
 use common::*;
 use vfmoor::gpu::terms::{run_term, IN_STRIDE};
 use vfmoor::gpu::Precision;
+use vfmoor::line::network::Attach;
 use vfmoor::line::{Environment, LineGeometry, LineParams, LineType};
 use vfmoor::physics::internal_force::{axial_damping, path_unit, stress_total, StrainMeasure};
 use vfmoor::physics::morison::{add_added_mass_share, drag_share, fluid_inertia_share};
@@ -44,8 +45,10 @@ fn oc3_line() -> LineParams {
         nominal_diameter: None,
     };
     let g = LineGeometry {
-        anchor: V3::new(853.87, 0.0, -320.0),
-        fairlead_body: V3::new(5.2, 0.0, -70.0),
+        ends: [
+            Attach::fixed(V3::new(853.87, 0.0, -320.0)),
+            Attach::fairlead(V3::new(5.2, 0.0, -70.0)),
+        ],
         length: 902.2,
         segments: 30,
     };
@@ -358,5 +361,105 @@ fn wave_kinematics_match_cpu() {
         // 1.9e-13, f32 8.3e-6 (the 1e-5 stays for f32: 5x would loosen it).
         check("kinematics: velocity", prec, &cu, &gu, tol(prec, 5e-13, 1e-5));
         check("kinematics: acceleration", prec, &ca, &ga, tol(prec, 6e-13, 1e-5));
+    }
+}
+
+#[test]
+fn network_terms_match_cpu() {
+    // The terms networks and the free surface add: a line end's share of its point's load
+    // (end_share, with the wet fraction of a share crossing the surface and the scaled Morison
+    // coefficients), an interior node's wet fractions (wet_shares), and a free point's own load
+    // (point_load, with its wet fraction). Inputs within 3 m of the surface half the time, and
+    // deep below it. Tolerances as for the other terms (header).
+    let Some(ctx) = gpu() else { return };
+    let p = oc3_line();
+    let mut rng = Rng(7);
+    let (mut ends, mut wets, mut points) = (vec![], vec![], vec![]);
+    for i in 0..CASES {
+        let e = if i % 10 == 0 {
+            V3::new(0.0, 0.0, 1.0)
+        } else {
+            rng.unit()
+        };
+        let z = if i % 2 == 0 {
+            rng.range(-3.0, 3.0)
+        } else {
+            rng.range(-300.0, -20.0)
+        };
+        let x = V3::new(rng.range(-50.0, 50.0), rng.range(-50.0, 50.0), z);
+        let v = V3::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-1.0, 1.0));
+        let u = V3::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-0.5, 0.5));
+        let a = V3::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-1.0, 1.0));
+        let s = rng.range(-1e5, 1e6);
+        let is_b = (i % 3 == 0) as u32 as f64;
+        ends.push([[e.x, e.y, e.z, s], [x.x, x.y, x.z, is_b], v4(v), v4(u), v4(a)]);
+        let hi = rng.unit();
+        wets.push([[e.x, e.y, e.z, z * 5.0], v4(hi), [0.0; 4], [0.0; 4], [0.0; 4]]);
+        let (m, vol, cda, ca, height) = (
+            rng.range(0.0, 5e3),
+            rng.range(0.0, 10.0),
+            rng.range(0.0, 5.0),
+            rng.range(0.0, 1.0),
+            if i % 4 == 0 { 0.0 } else { rng.range(0.5, 5.0) },
+        );
+        let c = vfmoor::physics::point::PointConst::new(m, vol, cda, ca, 0.0, height, 1025.0, 9.80665);
+        points.push([
+            [c.mass, c.weight, c.buoyancy, c.drag],
+            [c.added, c.displaced, c.height, 0.0],
+            [x.x, x.y, x.z, a.x],
+            [v.x, v.y, v.z, a.y],
+            [u.x, u.y, u.z, a.z],
+        ]);
+    }
+    use vfmoor::kinematics::Held;
+    use vfmoor::line::kernel::{end_share, wet_shares, Elem};
+    // The held kinematics' type: water that accelerates (its values are passed in).
+    type Accel<'a> = Held<'a>;
+    use vfmoor::line::network::End;
+    for prec in precisions(&ctx) {
+        let out = run_term(&ctx, prec, "test_end_share", &p, &seabed(), &ends).unwrap();
+        let (mut cf, mut gf, mut cm, mut gm) = (vec![], vec![], vec![], vec![]);
+        for (c, o) in ends.iter().zip(&out) {
+            let el = Elem {
+                e: v3(c[0]),
+                s: c[0][3],
+            };
+            let end = if c[1][3] > 0.5 { End::B } else { End::A };
+            let (mut f, mut m) = (V3::ZERO, Sym3::default());
+            end_share::<Accel>(&p, &el, end, v3(c[1]), v3(c[2]), v3(c[3]), v3(c[4]), &mut f, &mut m);
+            cf.push(f);
+            gf.push(v3(o[0]));
+            cm.push(V3::new(m.xx, m.yy, m.zz) + V3::new(m.xy, m.xz, m.yz));
+            gm.push(v3(o[1]) + v3(o[2]));
+        }
+        check("network: end share force", prec, &cf, &gf, tol(prec, 1e-14, 5e-7));
+        check("network: end share added mass", prec, &cm, &gm, tol(prec, 1e-14, 5e-7));
+        let out = run_term(&ctx, prec, "test_wet_shares", &p, &seabed(), &wets).unwrap();
+        let (mut cw, mut gw) = (vec![], vec![]);
+        for (c, o) in wets.iter().zip(&out) {
+            let (a, b) = wet_shares(&p, c[0][3], v3(c[0]), v3(c[1]));
+            cw.push(V3::new(a, b, 1.0));
+            gw.push(V3::new(o[0][0], o[0][1], 1.0));
+        }
+        check("network: wet fractions", prec, &cw, &gw, tol(prec, 1e-14, 5e-7));
+        let out = run_term(&ctx, prec, "test_point", &p, &seabed(), &points).unwrap();
+        let (mut cp, mut gp) = (vec![], vec![]);
+        for (c, o) in points.iter().zip(&out) {
+            let k = vfmoor::physics::point::PointConst {
+                mass: c[0][0],
+                weight: c[0][1],
+                buoyancy: c[0][2],
+                drag: c[0][3],
+                added: c[1][0],
+                displaced: c[1][1],
+                seabed_area: 0.0,
+                height: c[1][2],
+            };
+            let a = V3::new(c[2][3], c[3][3], c[4][3]);
+            let (f, m) = vfmoor::physics::point::point_load(&k, v3(c[2]), v3(c[3]), v3(c[4]), a);
+            cp.push(f + V3::new(m, 0.0, 0.0));
+            gp.push(v3(o[0]) + V3::new(o[0][3], 0.0, 0.0));
+        }
+        check("network: point load", prec, &cp, &gp, tol(prec, 1e-14, 5e-7));
     }
 }

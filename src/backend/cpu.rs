@@ -8,7 +8,8 @@
 use super::LineBackend;
 use crate::kinematics::{Held, UniformCurrent, WaterKinematics};
 use crate::line::kernel::{end_forces, step_line, EndForces, NonFinite, StepSpan};
-use crate::line::state::BatchState;
+use crate::line::net_kernel::{step_network, NetMut};
+use crate::line::state::{BatchState, LineMut};
 use crate::line::MooringSystem;
 use crate::vec3::V3;
 use crate::Error;
@@ -48,6 +49,12 @@ impl<W: WaterKinematics> CpuBackend<W> {
     /// A backend starting from `state` with mooring step `h` and `substeps` per coupling step.
     pub fn new(sys: MooringSystem, state: BatchState, water: W, h: f64, substeps: usize) -> CpuBackend<W> {
         let work = state.x.len() * substeps;
+        // A network is stepped one realization per task: one realization has nothing to share.
+        let units = if sys.is_network() {
+            state.realizations
+        } else {
+            state.realizations * sys.lines.len()
+        };
         let mut b = CpuBackend {
             forces: vec![EndForces::default(); state.realizations * sys.lines.len()],
             sys,
@@ -55,7 +62,7 @@ impl<W: WaterKinematics> CpuBackend<W> {
             water,
             h,
             substeps,
-            parallel: work >= PARALLEL_MIN_NODE_STEPS && rayon::current_num_threads() > 1,
+            parallel: work >= PARALLEL_MIN_NODE_STEPS && units > 1 && rayon::current_num_threads() > 1,
             hold_kinematics: true,
             held_u: Vec::new(),
             held_a: Vec::new(),
@@ -173,49 +180,65 @@ impl<W: WaterKinematics> LineBackend for CpuBackend<W> {
         let (held_u, held_a) = (&self.held_u, &self.held_a);
         let fair_prev = &self.fair_prev;
         let npr = sys.nodes_per_realization();
-        let run = |(idx, mut line): (usize, crate::line::state::LineMut<'_>)| -> Result<(), (usize, NonFinite)> {
-            let li = idx % n_lines;
-            let p = &sys.lines[li];
-            let span = StepSpan {
-                t0,
-                h,
-                substeps: k,
-                fair_from: fair_from[idx],
-                fair_to: fair_to[idx],
-                fair_curvature: if curved {
-                    fair_to[idx] - fair_from[idx] * 2.0 + fair_prev[idx]
-                } else {
-                    V3::ZERO
-                },
-                xi: p.xi,
-            };
-            let r = if hold {
-                let n0 = (idx / n_lines) * npr + sys.node_offset[li];
-                let range = n0..n0 + p.nodes();
-                let held = Held {
-                    velocity: &held_u[range.clone()],
-                    acceleration: &held_a[range],
-                };
-                step_line(p, &sys.seabed, &held, &mut line, &span)
+        let span = |idx: usize| StepSpan {
+            t0,
+            h,
+            substeps: k,
+            fair_from: fair_from[idx],
+            fair_to: fair_to[idx],
+            fair_curvature: if curved {
+                fair_to[idx] - fair_from[idx] * 2.0 + fair_prev[idx]
             } else {
-                step_line(p, &sys.seabed, water, &mut line, &span)
-            };
-            r.map_err(|e| (idx, e))
+                V3::ZERO
+            },
+            xi: sys.lines[idx % n_lines].xi,
         };
-        let result = if self.parallel {
-            // Disjoint views of every line for rayon: one small Vec per coupling step.
-            let lines = self.state.lines_mut(sys);
-            lines
-                .into_par_iter()
-                .enumerate()
-                .map(run)
-                .collect::<Result<Vec<()>, _>>()
-                .map(|_| ())
+        let held_line = |r: usize, li: usize| {
+            let range = r * npr + sys.node_offset[li]..r * npr + sys.node_offset[li + 1];
+            Held {
+                velocity: &held_u[range.clone()],
+                acceleration: &held_a[range],
+            }
+        };
+        let result = if sys.is_network() {
+            // A network's lines meet at free points every substep: one realization per task.
+            let run = |(r, mut net): (usize, NetMut<'_>)| -> Result<(), (usize, NonFinite)> {
+                let spans: Vec<StepSpan> = (0..n_lines).map(|li| span(r * n_lines + li)).collect();
+                let mut ends = Vec::with_capacity(n_lines);
+                let res = if hold {
+                    step_network(sys, |li| held_line(r, li), &mut net, &spans, &mut ends)
+                } else {
+                    step_network(sys, |_| water, &mut net, &spans, &mut ends)
+                };
+                res.map_err(|(li, nf)| (r * n_lines + li, nf))
+            };
+            let nets = self.state.realizations_mut(sys);
+            if self.parallel {
+                nets.into_par_iter().enumerate().try_for_each(run)
+            } else {
+                nets.into_iter().enumerate().try_for_each(run)
+            }
         } else {
-            // Serially, line by line: nothing allocated per step.
-            let state = &mut self.state;
-            (0..state.realizations * n_lines)
-                .try_for_each(|idx| run((idx, state.line_mut(sys, idx / n_lines, idx % n_lines))))
+            let run = |(idx, mut line): (usize, LineMut<'_>)| -> Result<(), (usize, NonFinite)> {
+                let (r, li) = (idx / n_lines, idx % n_lines);
+                let p = &sys.lines[li];
+                let res = if hold {
+                    step_line(p, &sys.seabed, &held_line(r, li), &mut line, &span(idx))
+                } else {
+                    step_line(p, &sys.seabed, water, &mut line, &span(idx))
+                };
+                res.map_err(|e| (idx, e))
+            };
+            if self.parallel {
+                // Disjoint views of every line for rayon: one small Vec per coupling step.
+                let lines = self.state.lines_mut(sys);
+                lines.into_par_iter().enumerate().try_for_each(run)
+            } else {
+                // Serially, line by line: nothing allocated per step.
+                let state = &mut self.state;
+                (0..state.realizations * n_lines)
+                    .try_for_each(|idx| run((idx, state.line_mut(sys, idx / n_lines, idx % n_lines))))
+            }
         };
         if let Err((idx, nf)) = result {
             return Err(Error::NonFinite {

@@ -1,8 +1,73 @@
 //! The description `vfmoor check` prints: what a case resolves to.
 
 use super::model::{Case, Coupled};
-use crate::line::stability::{stable_step, AUTO_FRACTION};
+use crate::line::network::{Attach, End, PointKind};
+use crate::line::stability::{point_step, stable_step, AUTO_FRACTION};
+use crate::line::MooringSystem;
 use crate::motion::Motion;
+
+/// How a line end reads: the point's name, or the shorthand's position.
+fn end_name(sys: &MooringSystem, a: &Attach) -> String {
+    match a.point {
+        Some(k) => format!("point \"{}\" ({})", sys.points[k].name, a.kind),
+        None => {
+            let x = a.position;
+            let frame = if a.kind == PointKind::Fairlead {
+                "fairlead, body frame"
+            } else {
+                "anchor"
+            };
+            format!("[{}, {}, {}] ({frame})", x.x, x.y, x.z)
+        }
+    }
+}
+
+/// The network's points: kind, position, mass, which line ends meet there, a free point's step.
+fn points(sys: &MooringSystem, s: &mut String) {
+    use std::fmt::Write;
+    if sys.points.is_empty() {
+        return;
+    }
+    let _ = writeln!(s, "  {} point(s), {} free", sys.points.len(), sys.free.len());
+    for pt in &sys.points {
+        let x = pt.position;
+        let ends: Vec<String> = pt
+            .attached
+            .iter()
+            .map(|&(l, e)| format!("line {} end {}", l + 1, if e == End::A { "A" } else { "B" }))
+            .collect();
+        let at = match pt.kind {
+            PointKind::Fixed => "at",
+            PointKind::Fairlead => "at (body frame)",
+            PointKind::Free => "from",
+        };
+        let _ = writeln!(
+            s,
+            "  point \"{}\" ({}) {at} [{}, {}, {}] m: {}",
+            pt.name,
+            pt.kind,
+            x.x,
+            x.y,
+            x.z,
+            ends.join(", ")
+        );
+        if pt.kind == PointKind::Free {
+            let c = &pt.own;
+            let line_mass: f64 = pt.attached.iter().map(|&(l, _)| 0.5 * sys.lines[l].node_mass).sum();
+            let _ = writeln!(
+                s,
+                "    mass {} kg (+ {:.2} kg of its lines' end nodes), buoyancy {:.1} N, weight in air {:.1} N, CdA drag {:.1} kg/m, added mass {:.1} kg; stable step {:.3} ms",
+                c.mass,
+                line_mass,
+                c.buoyancy,
+                c.weight,
+                c.drag,
+                c.added,
+                1e3 * point_step(sys, pt)
+            );
+        }
+    }
+}
 
 /// The text `vfmoor check` prints.
 pub fn describe(c: &Case) -> String {
@@ -29,12 +94,14 @@ pub fn describe(c: &Case) -> String {
         let (lim, term) = b.limit();
         let _ = writeln!(
             s,
-            "  line {} (type \"{}\"): {} segments of {:.4} m, {} nodes",
+            "  line {} (type \"{}\"): {} segments of {:.4} m, {} nodes, from {} to {}",
             i + 1,
             p.type_name,
             p.segments,
             p.l0,
-            p.nodes()
+            p.nodes(),
+            end_name(sys, &p.ends[0]),
+            end_name(sys, &p.ends[1])
         );
         let _ = writeln!(
             s,
@@ -65,6 +132,7 @@ pub fn describe(c: &Case) -> String {
             1e3 * lim
         );
     }
+    points(sys, &mut s);
     let m = &c.mooring;
     let _ = writeln!(
         s,

@@ -5,6 +5,7 @@
 //!
 //! - [`load`]: reading a case (TOML or deck) and `vfmoor convert`; [`model`]: the resolved case;
 //! - [`validate`]: the tables of a case, each by its own function, and the mooring step;
+//! - [`network`]: `[[points]]` and `[[lines]]` into the mooring system;
 //! - [`sea`]: the sea of `[waves]`; [`platform`]: the floating system of a coupled case;
 //! - [`motion`]: prescribed motion, sinusoids or a table;
 //! - [`ensemble`]: `[ensemble]` and `[fatigue]`, and the inputs a realization draws;
@@ -17,6 +18,7 @@ pub mod ensemble;
 pub mod load;
 pub mod model;
 pub mod motion;
+pub mod network;
 pub mod overrides;
 pub mod platform;
 pub mod sea;

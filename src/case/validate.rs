@@ -7,10 +7,10 @@ use super::model::{Case, MooringStep};
 use super::motion::resolve_motion;
 use super::platform::resolve_coupled;
 use super::sea;
-use super::spec::{CaseFile, LineSpec, MooringDt, SimulationSpec, StabilityCheck};
+use super::spec::{CaseFile, MooringDt, SimulationSpec, StabilityCheck};
 use crate::kinematics::UniformCurrent;
-use crate::line::stability::{auto_substeps, stable_step, StepLimit};
-use crate::line::{Environment, LineGeometry, LineParams, LineType, MooringSystem};
+use crate::line::stability::{auto_substeps, system_step};
+use crate::line::{Environment, LineType, MooringSystem};
 use crate::motion::Pose;
 use crate::physics::seabed::SeabedParams;
 use crate::statics::StaticsOptions;
@@ -31,16 +31,7 @@ pub fn validate(spec: CaseFile, file: &Path) -> Result<Case, Error> {
     } else {
         motion.pose_at(0.0)
     };
-    if spec.lines.is_empty() {
-        return Err(Error::input(file, "lines", "is empty", "add a [[lines]] table"));
-    }
-    let params = spec
-        .lines
-        .iter()
-        .enumerate()
-        .map(|(i, l)| line(&spec, i, l, &pose0, &env, file))
-        .collect::<Result<Vec<_>, _>>()?;
-    let system = MooringSystem::new(params, env, seabed);
+    let system = super::network::mooring(&spec, &pose0, &env, seabed, file)?;
     let sim = &spec.simulation;
     let mut notes = vec![];
     let mooring = choose_mooring_step(&system, sim, file, &mut notes)?;
@@ -259,101 +250,6 @@ pub(super) fn plausible(file: &Path, i: usize, t: &LineType) -> Result<(), Error
     Ok(())
 }
 
-/// Line `i` of `[[lines]]`, with the platform at `pose0`.
-fn line(
-    spec: &CaseFile,
-    i: usize,
-    l: &LineSpec,
-    pose0: &Pose,
-    env: &Environment,
-    file: &Path,
-) -> Result<LineParams, Error> {
-    let k = |f: &str| format!("lines[{i}].{f}");
-    let t: &LineType = spec.line_types.iter().find(|t| t.name == l.line_type).ok_or_else(|| {
-        let names: Vec<_> = spec.line_types.iter().map(|t| format!("\"{}\"", t.name)).collect();
-        Error::input(
-            file,
-            k("type"),
-            format!("\"{}\" is not a defined line type", l.line_type),
-            format!("use one of {}", names.join(", ")),
-        )
-    })?;
-    positive(file, &k("length"), l.length, "unstretched length in m")?;
-    if l.segments < 1 {
-        return Err(Error::input(
-            file,
-            k("segments"),
-            format!("= {} must be at least 1", l.segments),
-            "use 20 or more segments for a catenary line",
-        ));
-    }
-    let anchor = V3::from_array(l.anchor);
-    let tol = 1e-6 * env.depth;
-    if anchor.z > 0.0 {
-        return Err(Error::input(
-            file,
-            k("anchor"),
-            format!(
-                "z = {} m is above the water surface (z = 0; the seabed is at z = {} m)",
-                anchor.z, -env.depth
-            ),
-            format!(
-                "z is up from the still water level: an anchor on the seabed has z = {}{}",
-                -env.depth,
-                if (anchor.z - env.depth).abs() <= tol {
-                    " (the sign looks flipped)"
-                } else {
-                    ""
-                }
-            ),
-        ));
-    }
-    if anchor.z < -env.depth - tol {
-        return Err(Error::input(
-            file,
-            k("anchor"),
-            format!("z = {} m is below the seabed at z = {} m", anchor.z, -env.depth),
-            format!("put the anchor on the seabed (z = {}) or above it", -env.depth),
-        ));
-    }
-    let fair = pose0.to_global(V3::from_array(l.fairlead));
-    if fair.z < -env.depth - tol {
-        return Err(Error::input(
-            file,
-            k("fairlead"),
-            format!("is below the seabed (global z = {:.3} m)", fair.z),
-            "check the fairlead's body-frame position and the water depth",
-        ));
-    }
-    let chord = (fair - anchor).norm();
-    if chord > 1.1 * l.length {
-        return Err(Error::input(
-            file,
-            k("length"),
-            format!(
-                "= {} m cannot reach the fairlead: the anchor is {:.3} m away, more than the length stretched by 10 %",
-                l.length, chord
-            ),
-            format!(
-                "lengthen the line to at least {:.3} m or move the anchor closer",
-                chord / 1.1
-            ),
-        ));
-    }
-    let geometry = LineGeometry {
-        anchor,
-        fairlead_body: V3::from_array(l.fairlead),
-        length: l.length,
-        segments: l.segments as usize,
-    };
-    let mut p = LineParams::new(t, &geometry, spec.simulation.strain, env);
-    let sb = &spec.seabed;
-    p.shear_damping = sb
-        .shear_damping
-        .unwrap_or_else(|| p.critical_shear_damping(sb.shear_stiffness.unwrap_or(sb.stiffness)));
-    Ok(p)
-}
-
 /// `[statics]`.
 fn statics(spec: &CaseFile, file: &Path) -> Result<StaticsOptions, Error> {
     let st = &spec.statics;
@@ -384,13 +280,7 @@ pub fn choose_mooring_step(
     notes: &mut Vec<String>,
 ) -> Result<MooringStep, Error> {
     let (dt, requested) = (sim.dt, sim.mooring_dt);
-    let (mut limit, mut term, mut line) = (f64::INFINITY, StepLimit::AxialWave, 0);
-    for (i, p) in sys.lines.iter().enumerate() {
-        let (l, t) = stable_step(p, &sys.seabed).limit();
-        if l < limit {
-            (limit, term, line) = (l, t, i);
-        }
-    }
+    let (limit, term, line) = system_step(sys);
     let auto_k = auto_substeps(dt, limit);
     match requested {
         MooringDt::Auto => Ok(MooringStep {

@@ -2,6 +2,8 @@
 //! and coupled runs, made of blocks in a fixed order per kind of run.
 
 use crate::line::kernel::EndForces;
+use crate::line::network::End;
+use crate::line::MooringSystem;
 
 /// A group of channels.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -18,6 +20,9 @@ pub enum Block {
     WaveElev,
     /// `RotThrust` [N] and `RotSpeed` [rpm].
     Rotor,
+    /// `Point<name>Px, Py, Pz` [m] and `Fx, Fy, Fz` [N] of every named point: its position and
+    /// the net force of its lines on it.
+    Points,
 }
 
 const PLATFORM: [&str; 6] = ["PtfmSurge", "PtfmSway", "PtfmHeave", "PtfmRoll", "PtfmPitch", "PtfmYaw"];
@@ -41,11 +46,20 @@ pub struct Frame<'a> {
 pub struct Layout {
     blocks: Vec<Block>,
     n_lines: usize,
+    /// The line ends attached to each named point (the first gives its position).
+    points: Vec<Vec<(usize, End)>>,
     names: Vec<String>,
 }
 
 impl Layout {
-    fn new(blocks: Vec<Block>, n_lines: usize) -> Layout {
+    fn new(mut blocks: Vec<Block>, sys: &MooringSystem) -> Layout {
+        let n_lines = sys.lines.len();
+        if !sys.points.is_empty() {
+            blocks.insert(
+                blocks.iter().position(|b| *b == Block::FairForce).map_or(0, |i| i + 1),
+                Block::Points,
+            );
+        }
         let mut names = Vec::new();
         for b in &blocks {
             match b {
@@ -59,23 +73,37 @@ impl Layout {
                 Block::Platform => names.extend(PLATFORM.iter().map(|s| s.to_string())),
                 Block::WaveElev => names.push("WaveElev".into()),
                 Block::Rotor => names.extend(["RotThrust", "RotSpeed"].iter().map(|s| s.to_string())),
+                Block::Points => {
+                    for p in &sys.points {
+                        names.extend(
+                            ["Px", "Py", "Pz", "Fx", "Fy", "Fz"]
+                                .iter()
+                                .map(|c| format!("Point{}{c}", p.name)),
+                        );
+                    }
+                }
             }
         }
-        Layout { blocks, n_lines, names }
+        Layout {
+            blocks,
+            n_lines,
+            points: sys.points.iter().map(|p| p.attached.clone()).collect(),
+            names,
+        }
     }
 
     /// A prescribed-motion run: line tensions and forces, then the prescribed offsets, and the
     /// wave elevation when there are waves.
-    pub fn prescribed(n_lines: usize, waves: bool) -> Layout {
+    pub fn prescribed(sys: &MooringSystem, waves: bool) -> Layout {
         let mut blocks = vec![Block::FairTen, Block::AnchTen, Block::FairForce, Block::Platform];
         if waves {
             blocks.push(Block::WaveElev);
         }
-        Layout::new(blocks, n_lines)
+        Layout::new(blocks, sys)
     }
 
     /// A coupled run: the platform and the sea, the lines, the rotor.
-    pub fn coupled(n_lines: usize) -> Layout {
+    pub fn coupled(sys: &MooringSystem) -> Layout {
         Layout::new(
             vec![
                 Block::Platform,
@@ -85,7 +113,7 @@ impl Layout {
                 Block::FairForce,
                 Block::Rotor,
             ],
-            n_lines,
+            sys,
         )
     }
 
@@ -140,6 +168,23 @@ impl Layout {
                     row[at] = frame.thrust;
                     row[at + 1] = frame.rotor_rpm;
                     at += 2;
+                }
+                Block::Points => {
+                    for attached in &self.points {
+                        let (l0, e0) = attached[0];
+                        let f = &frame.forces[l0];
+                        let x = if e0 == End::A { f.at_a } else { f.at_b };
+                        let net = attached.iter().fold(crate::vec3::V3::ZERO, |acc, &(l, e)| {
+                            acc + if e == End::A {
+                                frame.forces[l].anchor
+                            } else {
+                                frame.forces[l].fairlead
+                            }
+                        });
+                        row[at..at + 3].copy_from_slice(&x.to_array());
+                        row[at + 3..at + 6].copy_from_slice(&net.to_array());
+                        at += 6;
+                    }
                 }
             }
         }

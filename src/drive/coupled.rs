@@ -18,9 +18,11 @@ use std::ops::Range;
 use std::time::Instant;
 
 /// Mooring load on the platform [N, N m], global frame, about the reference point at `origin`.
-pub fn mooring_load(forces: &[EndForces], fair: &[V3], origin: V3) -> Vector6<f64> {
+/// `at_fairlead[line]` says which lines end at a fairlead (`forces` and `fair` are per line, the
+/// realization's).
+pub fn mooring_load(forces: &[EndForces], fair: &[V3], at_fairlead: &[bool], origin: V3) -> Vector6<f64> {
     let mut l = Vector6::zeros();
-    for (f, p) in forces.iter().zip(fair) {
+    for ((f, p), _) in forces.iter().zip(fair).zip(at_fairlead).filter(|(_, &a)| a) {
         let m = (*p - origin).cross(f.fairlead);
         l += Vector6::new(f.fairlead.x, f.fairlead.y, f.fairlead.z, m.x, m.y, m.z);
     }
@@ -70,6 +72,8 @@ pub struct CoupledBatch<'a> {
     frames: Vec<StripFrame>,
     /// The backend's groups of realizations.
     groups: Vec<Range<usize>>,
+    /// Which lines end at a fairlead (their pull is the platform's mooring load).
+    at_fairlead: Vec<bool>,
     /// A failure of the backend while starting, reported by the first step.
     start_error: Option<Error>,
     pub steps_done: usize,
@@ -97,7 +101,7 @@ impl<'a> CoupledBatch<'a> {
         let mut b = CoupledBatch {
             case,
             seas,
-            layout: Layout::coupled(n_lines),
+            layout: Layout::coupled(&case.system),
             backend,
             next: states.iter().map(|s| s.x).collect(),
             states,
@@ -110,6 +114,7 @@ impl<'a> CoupledBatch<'a> {
             wants_frames: false,
             frames: vec![StripFrame::default(); r],
             groups: vec![],
+            at_fairlead: case.system.lines.iter().map(|p| p.ends_at_fairlead()).collect(),
             start_error: None,
             steps_done: 0,
             timings: CoupledTimings::default(),
@@ -135,7 +140,12 @@ impl<'a> CoupledBatch<'a> {
         let forces = self.backend.end_forces();
         for (r, st) in self.states.iter().enumerate() {
             let span = r * n_lines..(r + 1) * n_lines;
-            self.moor[r] = mooring_load(&forces[span.clone()], &self.from[span], pose(&st.x).translation);
+            self.moor[r] = mooring_load(
+                &forces[span.clone()],
+                &self.from[span],
+                &self.at_fairlead,
+                pose(&st.x).translation,
+            );
         }
     }
 

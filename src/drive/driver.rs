@@ -41,7 +41,7 @@ pub trait Driver: Send {
 /// Fairlead positions of every line at `pose`.
 pub fn fairleads(case: &Case, pose: &Pose, out: &mut [V3]) {
     for (o, p) in out.iter_mut().zip(&case.system.lines) {
-        *o = pose.to_global(p.fairlead_body);
+        *o = crate::statics::end_b_position(p, pose);
     }
 }
 
@@ -67,6 +67,9 @@ pub fn warn_unconverged(case: &Case, st: &Statics) {
                 i + 1, l.relaxation_time, l.residual_speed, case.statics.tolerance
             );
         }
+    }
+    if let Some(part) = &st.still_moving {
+        eprintln!("warning: the network's relaxation did not converge: {part} was still moving fastest");
     }
 }
 

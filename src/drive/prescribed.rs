@@ -30,7 +30,7 @@ impl<'a> Prescribed<'a> {
         fairleads(case, &Pose::from_dofs_deg(dofs), &mut from);
         Prescribed {
             case,
-            layout: Layout::prescribed(n_lines, !case.sea.components.is_empty()),
+            layout: Layout::prescribed(&case.system, !case.sea.components.is_empty()),
             backend,
             to: from.clone(),
             from,

@@ -136,14 +136,14 @@ impl Ensemble {
         crate::case::validate_ensemble_record(spec, path)?;
         let stats_from = spec.ensemble.stats_from;
         let window = spec.ensemble.window.unwrap_or(spec.simulation.duration - stats_from);
-        let (diameters, sources): (Vec<f64>, Vec<String>) = spec
+        let (diameters, sources): (Vec<f64>, Vec<String>) = base
+            .system
             .lines
             .iter()
-            .zip(&base.system.lines)
-            .map(|(l, p)| {
-                let t = spec.line_types.iter().find(|t| t.name == l.line_type);
+            .map(|p| {
+                let t = spec.line_types.iter().find(|t| t.name == p.type_name);
                 match (t.and_then(|t| t.nominal_diameter), spec.fatigue.nominal_diameter) {
-                    (Some(d), _) => (d, format!("line_types \"{}\" nominal_diameter", l.line_type)),
+                    (Some(d), _) => (d, format!("line_types \"{}\" nominal_diameter", p.type_name)),
                     (None, Some(d)) => (d, "fatigue.nominal_diameter".to_string()),
                     (None, None) => {
                         let m = p.mass_per_length;

@@ -83,7 +83,7 @@ struct Sink {
 
 impl Sink {
     fn new(ens: &Ensemble, dir: &Path, i: usize, keep: bool) -> Result<Sink, Error> {
-        let names = Layout::coupled(ens.base.system.lines.len()).names().to_vec();
+        let names = Layout::coupled(&ens.base.system).names().to_vec();
         let series = if keep {
             let d = series_dir(dir, i);
             std::fs::create_dir_all(&d).map_err(|e| Error::io(&d, e))?;

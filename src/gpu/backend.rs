@@ -28,7 +28,8 @@ pub enum Kernel {
     /// One workgroup per line, held in workgroup memory for all substeps: one dispatch per
     /// coupling step (lines up to `max_wg_nodes` nodes).
     Workgroup,
-    /// One thread per element, then one per node: two dispatches per substep.
+    /// One thread per element, then one per node: two dispatches per substep (and one per free
+    /// point of a network: three).
     TwoPass,
 }
 
@@ -218,6 +219,12 @@ fn choose_kernel(
     let wg_fits =
         max_nodes <= shaders::max_wg_nodes(prec) && wg_bytes <= ctx.limits.max_compute_workgroup_storage_size as u64;
     match requested {
+        // A network's lines meet at free points every substep: the points pass runs between.
+        Some(Kernel::Workgroup) if sys.is_network() => Err(gpu_err(
+            "the workgroup kernel steps lines apart; a network's free points need the two-pass kernel".into(),
+            "use the two-pass kernel",
+        )),
+        None if sys.is_network() => Ok(Kernel::TwoPass),
         Some(Kernel::Workgroup) if !wg_fits => Err(gpu_err(
             format!("a line of {max_nodes} nodes does not fit the workgroup kernel"),
             "use the two-pass kernel",
@@ -274,7 +281,7 @@ impl GpuBackend {
             .min(ctx.limits.max_buffer_size);
         let per_r = (npr as u64 * 2 * v4)
             .max(epr as u64 * 2 * v4)
-            .max(chunk::out_bytes(n_lines as u32, 1, prec))
+            .max(chunk::out_bytes(n_lines as u32, chunk::out_stride(&sys), 1, prec))
             .max(chunk::fair_rows(n_lines as u32, 1) * v4)
             .max(1);
         let mut per_chunk = ((max_binding / per_r) as usize).max(1);

@@ -99,7 +99,7 @@ impl Shared {
                 node_offset: sys.node_offset[i] as u32,
                 elem_offset: sys.elem_offset[i] as u32,
                 segments: p.segments as u32,
-                _pad: 0,
+                flags: p.ends[0].is_free() as u32 | (p.ends[1].is_free() as u32) << 1,
             };
         }
         let infos = init(dev, "infos", bytemuck::cast_slice(&infos), UNIFORM);
@@ -140,6 +140,7 @@ impl Shared {
             }),
             &mut ref_bytes,
         );
+        layout::push_vec4s(prec, point_records(sys), &mut ref_bytes);
         let refs = init(
             dev,
             "refs",
@@ -178,6 +179,8 @@ pub struct Chunk {
     pub strip_sums: u32,
     pub nodes_total: u32,
     pub elems_total: u32,
+    /// `out` records per line.
+    pub out_stride: u64,
     pub nodes: wgpu::Buffer,
     pub fair: wgpu::Buffer,
     pub out: wgpu::Buffer,
@@ -236,7 +239,9 @@ impl Chunk {
             first_realization: first as u32,
             sea_per_realization: spec.sea_per_realization as u32,
             strips: spec.strips as u32,
-            _pad: [0; 3],
+            free_points: sys.free.len() as u32,
+            points_offset: (npr + epr + 2 * spec.strips) as u32,
+            out_stride: out_stride(sys) as u32,
         };
         let counts_buf = init(dev, "counts", bytemuck::bytes_of(&counts), UNIFORM);
         let mut node_bytes = Vec::with_capacity((count * npr * 2) * v4 as usize);
@@ -266,7 +271,7 @@ impl Chunk {
         let elems = init(dev, "elems", &elem_bytes, STORAGE);
         let strip_sums = if spec.strips > 0 { count as u32 } else { 0 };
         let fair = empty(dev, "fair", fair_rows(inst, strip_sums) * v4);
-        let out = empty(dev, "out", out_bytes(inst, strip_sums, prec));
+        let out = empty(dev, "out", out_bytes(inst, out_stride(sys), strip_sums, prec));
         let flags = init(dev, "flags", bytemuck::cast_slice(&FLAGS_INIT), STORAGE);
         let kin_size = if spec.wave_count > 0 {
             (count * npr) as u64 * 2 * v4
@@ -307,6 +312,7 @@ impl Chunk {
             strip_sums,
             nodes_total: counts.nodes_total,
             elems_total: counts.elems_total,
+            out_stride: out_stride(sys),
             nodes,
             fair,
             out,
@@ -318,19 +324,49 @@ impl Chunk {
 
     /// Bytes of its outputs in the readback buffer.
     pub fn out_bytes(&self, prec: Precision) -> u64 {
-        out_bytes(self.line_instances, self.strip_sums, prec)
+        out_bytes(self.line_instances, self.out_stride, self.strip_sums, prec)
     }
 
     /// Bytes it takes in the readback buffer.
     pub fn readback_bytes(&self, prec: Precision) -> u64 {
-        readback_bytes(self.line_instances, self.strip_sums, prec)
+        (self.out_bytes(prec) + 16).div_ceil(256) * 256
     }
 }
 
-/// Bytes of the outputs of `line_instances` lines and `strip_sums` realizations' strips: two
-/// records each (end forces; F and G).
-pub fn out_bytes(line_instances: u32, strip_sums: u32, prec: Precision) -> u64 {
-    (line_instances as u64 + strip_sums as u64) * 2 * layout::vec4_size(prec)
+/// The `out` records per line: its end forces (2), and for a network its end positions (4).
+pub fn out_stride(sys: &MooringSystem) -> u64 {
+    if sys.points.is_empty() {
+        2
+    } else {
+        4
+    }
+}
+
+/// The free points' records after the strips in `refs` (CPU twin of their reading in
+/// `points_pass`, shaders/step.wgsl): per free point its constants (mass, weight, buoyancy,
+/// drag), (added, displaced, seabed area, height) and (shear damping, attachments, first
+/// attachment, 0); then every attachment (line, end 0 = A or 1 = B, 0, 0).
+pub fn point_records(sys: &MooringSystem) -> Vec<[f64; 4]> {
+    let mut head = Vec::with_capacity(3 * sys.free.len());
+    let mut attach = Vec::new();
+    for &pi in &sys.free {
+        let pt = &sys.points[pi];
+        let c = &pt.own;
+        head.push([c.mass, c.weight, c.buoyancy, c.drag]);
+        head.push([c.added, c.displaced, c.seabed_area, c.height]);
+        head.push([pt.shear_damping, pt.attached.len() as f64, attach.len() as f64, 0.0]);
+        for &(l, e) in &pt.attached {
+            attach.push([l as f64, (e == crate::line::network::End::B) as u32 as f64, 0.0, 0.0]);
+        }
+    }
+    head.extend(attach);
+    head
+}
+
+/// Bytes of the outputs of `line_instances` lines (`stride` records each) and `strip_sums`
+/// realizations' strips (two records each: F and G).
+pub fn out_bytes(line_instances: u32, stride: u64, strip_sums: u32, prec: Precision) -> u64 {
+    (line_instances as u64 * stride + strip_sums as u64 * 2) * layout::vec4_size(prec)
 }
 
 /// Device bytes one realization of a batch takes: its nodes (state, and the held kinematics
@@ -345,7 +381,7 @@ pub fn bytes_per_realization(sys: &MooringSystem, spec: &ChunkSpec, own_sea: boo
     let strips = (spec.strips > 0) as u64;
     let kin = if spec.wave_count > 0 { 2 * npr } else { 0 };
     let sea = if own_sea { 2 * spec.wave_count as u64 + 1 } else { 0 };
-    let out = 2 * (lines + strips);
+    let out = out_stride(sys) * lines + 2 * strips;
     v4 * (2 * npr + 2 * epr + kin + fair_rows(lines as u32, strips as u32) + 2 * out + sea)
 }
 
@@ -353,10 +389,4 @@ pub fn bytes_per_realization(sys: &MooringSystem, spec: &ChunkSpec, own_sea: boo
 /// t_{n+1}, its path's curvature) and three per realization whose strips are summed (its frame).
 pub fn fair_rows(line_instances: u32, strip_sums: u32) -> u64 {
     3 * (line_instances as u64 + strip_sums as u64)
-}
-
-/// Bytes a chunk takes in the readback buffer: its outputs and its flags, to a 256-byte
-/// boundary.
-pub fn readback_bytes(line_instances: u32, strip_sums: u32, prec: Precision) -> u64 {
-    (out_bytes(line_instances, strip_sums, prec) + 16).div_ceil(256) * 256
 }

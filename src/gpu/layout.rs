@@ -15,7 +15,8 @@ pub struct LineInfo {
     pub node_offset: u32,
     pub elem_offset: u32,
     pub segments: u32,
-    pub _pad: u32,
+    /// Bit 0: end A at a free point; bit 1: end B at a free point.
+    pub flags: u32,
 }
 
 /// `Counts` in common.wgsl.
@@ -35,7 +36,11 @@ pub struct Counts {
     pub first_realization: u32,
     pub sea_per_realization: u32,
     pub strips: u32,
-    pub _pad: [u32; 3],
+    /// Free points per realization, the first of their records in `refs`, and the `out`
+    /// records per line (2; 4 with the end positions, for a network).
+    pub free_points: u32,
+    pub points_offset: u32,
+    pub out_stride: u32,
 }
 
 /// `Substep` in step.wgsl (bound at a dynamic offset).
@@ -101,7 +106,7 @@ macro_rules! real_layouts {
                 pub displaced: $r,
                 pub contact_area_share: $r,
                 pub shear_damping: $r,
-                pub _pad1: $r,
+                pub buoyancy: $r,
             }
 
             /// `Globals` in common.wgsl.
@@ -149,7 +154,7 @@ macro_rules! real_layouts {
                         displaced: m.displaced as $r,
                         contact_area_share: p.contact_area_share as $r,
                         shear_damping: p.shear_damping as $r,
-                        _pad1: 0.0,
+                        buoyancy: p.buoyancy as $r,
                     }
                 }
             }

@@ -15,6 +15,8 @@ pub struct Pipelines {
     /// One substep of every element, then of every node.
     pub elements: wgpu::ComputePipeline,
     pub nodes: wgpu::ComputePipeline,
+    /// One substep of every free point of a network (after the nodes).
+    pub points: wgpu::ComputePipeline,
     /// Each line's end forces.
     pub end_forces: wgpu::ComputePipeline,
     /// The water kinematics at every node.
@@ -43,6 +45,14 @@ fn layout_entry(b: &shaders::Binding) -> wgpu::BindGroupLayoutEntry {
     }
 }
 
+/// An error with its source (wgpu's shader errors say what is wrong there).
+fn error_chain(e: &dyn std::error::Error) -> String {
+    match e.source() {
+        Some(c) => format!("{e}: {c}"),
+        None => e.to_string(),
+    }
+}
+
 /// Compiles a WGSL module inside an error scope, so that a shader error is an [`Error`].
 pub fn compile(dev: &wgpu::Device, label: &str, source: &str) -> Result<wgpu::ShaderModule, Error> {
     let scope = dev.push_error_scope(wgpu::ErrorFilter::Validation);
@@ -53,7 +63,7 @@ pub fn compile(dev: &wgpu::Device, label: &str, source: &str) -> Result<wgpu::Sh
     match pollster::block_on(scope.pop()) {
         None => Ok(module),
         Some(e) => Err(Error::Gpu {
-            problem: format!("shader {label} failed to compile: {e}"),
+            problem: format!("shader {label} failed to compile: {}", error_chain(&e)),
             fix: "report this as a bug".into(),
         }),
     }
@@ -89,6 +99,7 @@ impl Pipelines {
             step_wg: pipeline("step_wg"),
             elements: pipeline("elements_pass"),
             nodes: pipeline("nodes_pass"),
+            points: pipeline("points_pass"),
             end_forces: pipeline("end_forces"),
             kinematics: pipeline("kinematics_pass"),
             strips: pipeline("strips_pass"),

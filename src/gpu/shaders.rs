@@ -114,6 +114,8 @@ const KINEMATICS: &str = include_str!("../../shaders/kinematics.wgsl");
 const INTERNAL_FORCE: &str = include_str!("../../shaders/internal_force.wgsl");
 const MORISON: &str = include_str!("../../shaders/morison.wgsl");
 const SEABED: &str = include_str!("../../shaders/seabed.wgsl");
+const SURFACE: &str = include_str!("../../shaders/surface.wgsl");
+const POINT: &str = include_str!("../../shaders/point.wgsl");
 const STRIPS: &str = include_str!("../../shaders/strips.wgsl");
 const UPDATE: &str = include_str!("../../shaders/update.wgsl");
 const STEP: &str = include_str!("../../shaders/step.wgsl");
@@ -146,6 +148,8 @@ fn physics(p: Precision, bindings: &[Binding]) -> String {
         INTERNAL_FORCE,
         MORISON,
         SEABED,
+        SURFACE,
+        POINT,
         STRIPS,
         UPDATE,
     ]

@@ -242,12 +242,18 @@ impl GpuBackend {
                     Kernel::TwoPass => {
                         let (ex, ey) = dims(ch.elems_total.div_ceil(WG_SIZE));
                         let (nx, ny) = dims(ch.nodes_total.div_ceil(WG_SIZE));
+                        let free = (ch.realizations * self.sys.free.len()) as u32;
+                        let (px, py) = dims(free.div_ceil(WG_SIZE));
                         for m in 0..c.substeps as u32 {
                             pass.set_bind_group(0, &ch.bind_group, &[m * self.buffers.shared.substep_stride]);
                             pass.set_pipeline(&p.elements);
                             pass.dispatch_workgroups(ex, ey, 1);
                             pass.set_pipeline(&p.nodes);
                             pass.dispatch_workgroups(nx, ny, 1);
+                            if free > 0 {
+                                pass.set_pipeline(&p.points);
+                                pass.dispatch_workgroups(px, py, 1);
+                            }
                         }
                     }
                 }
@@ -286,19 +292,34 @@ impl GpuBackend {
                 let size = ch.out_bytes(prec) as usize;
                 let o = ch.readback_offset as usize;
                 let out = &view[o..o + size];
+                let stride = ch.out_stride as usize;
                 for i in 0..ch.line_instances as usize {
-                    let f = layout::vec4_at(prec, out, 2 * i);
-                    let a = layout::vec4_at(prec, out, 2 * i + 1);
-                    self.forces[ch.first * n_lines + i] = EndForces {
+                    let f = layout::vec4_at(prec, out, stride * i);
+                    let a = layout::vec4_at(prec, out, stride * i + 1);
+                    let ends = &mut self.forces[ch.first * n_lines + i];
+                    *ends = EndForces {
                         fairlead: V3::new(f[0], f[1], f[2]),
                         anchor_tension: f[3],
                         anchor: V3::new(a[0], a[1], a[2]),
                         top_tension: a[3],
+                        ..EndForces::default()
                     };
+                    if stride == 4 {
+                        // End positions: displacements from the end nodes' references.
+                        let l = i % n_lines;
+                        let (na, nb) = (self.sys.node_offset[l], self.sys.node_offset[l + 1] - 1);
+                        let (pa, pb) = (
+                            layout::vec4_at(prec, out, 4 * i + 2),
+                            layout::vec4_at(prec, out, 4 * i + 3),
+                        );
+                        ends.at_a = self.refs[na] + V3::new(pa[0], pa[1], pa[2]);
+                        ends.at_b = self.refs[nb] + V3::new(pb[0], pb[1], pb[2]);
+                    }
                 }
+                let strips_at = stride * ch.line_instances as usize;
                 for q in 0..ch.strip_sums as usize {
-                    let f = layout::vec4_at(prec, out, 2 * (ch.line_instances as usize + q));
-                    let g = layout::vec4_at(prec, out, 2 * (ch.line_instances as usize + q) + 1);
+                    let f = layout::vec4_at(prec, out, strips_at + 2 * q);
+                    let g = layout::vec4_at(prec, out, strips_at + 2 * q + 1);
                     self.sums[ch.first + q] = StripSums([V3::new(f[0], f[1], f[2]), V3::new(g[0], g[1], g[2])]);
                 }
                 let word = |k: usize| {

@@ -122,7 +122,7 @@ pub fn run_term_with_waves(
     let io = [bind::TEST_IN, bind::TEST_OUT, bind::TEST_COUNTS];
     let used: Vec<u32> = match entry {
         "test_seabed" => [bind::GLOBALS, bind::LINES].into_iter().chain(io).collect(),
-        "test_update" => io.to_vec(),
+        "test_update" | "test_point" => io.to_vec(),
         "test_kinematics" => io.into_iter().chain([bind::WAVE_COMPONENTS]).collect(),
         _ => [bind::LINES].into_iter().chain(io).collect(),
     };

@@ -8,12 +8,14 @@
 //! the fairlead moves along the straight line between its positions at the start and the end of the
 //! coupling step, at the secant velocity.
 
+use super::network::End;
 use super::state::{LineMut, LineRef};
 use super::LineParams;
 use crate::kinematics::WaterKinematics;
 use crate::physics::internal_force::{axial_damping, path_unit};
 use crate::physics::morison::{add_added_mass_share, drag_share, fluid_inertia_share};
 use crate::physics::seabed::{seabed_force, SeabedParams};
+use crate::physics::surface::wet_fraction;
 use crate::physics::update::central_difference;
 use crate::vec3::{Sym3, V3};
 
@@ -57,11 +59,11 @@ pub struct NonFinite {
 
 /// Axial force of an element along its unit vector.
 #[derive(Clone, Copy, Debug)]
-struct Elem {
+pub struct Elem {
     /// Unit vector from the lower to the upper node.
-    e: V3,
+    pub e: V3,
     /// Tension plus axial damping [N] (positive pulls the nodes together).
-    s: f64,
+    pub s: f64,
 }
 
 /// Evaluates element (a, b) at step n and advances its incremental state to this configuration.
@@ -77,26 +79,107 @@ fn element(p: &LineParams, xa: V3, xb: V3, va: V3, vb: V3, sigma: &mut f64, leng
     }
 }
 
-/// One element's share of the non-axial loads on one of its nodes: half its wet weight (Eq. 58),
-/// drag on the relative velocity, fluid inertia, and half its added mass.
+/// One element's share of the non-axial loads on one of its nodes: half its weight (Eq. 58, the
+/// part above the surface in air), drag on the relative velocity, fluid inertia, and half its
+/// added mass, the water's terms on the `wet` fraction of the share (physics/surface.rs).
 #[inline(always)]
-fn hydro_weight_share<W: WaterKinematics>(
+pub fn hydro_weight_share<W: WaterKinematics>(
     p: &LineParams,
     el: &Elem,
+    wet: f64,
     v_rel: V3,
     a_water: V3,
     force: &mut V3,
     added: &mut Sym3,
 ) {
-    *force += drag_share(v_rel, el.e, &p.morison);
+    let c = if wet < 1.0 { p.morison.scaled(wet) } else { p.morison };
+    *force += drag_share(v_rel, el.e, &c);
     if W::ACCELERATES {
-        *force += fluid_inertia_share(a_water, el.e, &p.morison);
+        *force += fluid_inertia_share(a_water, el.e, &c);
     }
-    force.z -= 0.5 * p.wet_weight * p.l0;
-    *added = add_added_mass_share(*added, el.e, &p.morison);
+    force.z -= 0.5 * (p.wet_weight + (1.0 - wet) * p.buoyancy) * p.l0;
+    *added = add_added_mass_share(*added, el.e, &c);
 }
 
-/// Advances one line over one coupling step (`span.substeps` mooring steps).
+/// The wet fractions of a node's shares of its lower and upper elements, at height `z`; 1 for
+/// both when the node is deeper than half an element.
+#[inline(always)]
+pub fn wet_shares(p: &LineParams, z: f64, lo: V3, hi: V3) -> (f64, f64) {
+    if z + 0.5 * p.l0 < 0.0 {
+        return (1.0, 1.0);
+    }
+    (wet_fraction(z, -0.5 * p.l0 * lo.z), wet_fraction(z, 0.5 * p.l0 * hi.z))
+}
+
+/// What one substep's sweep over a line's interior nodes leaves for its ends: the first and last
+/// elements' forces (at step n) and the sum of the new coordinates (non-finite if any is).
+#[derive(Clone, Copy, Debug)]
+pub struct Sweep {
+    pub first: Elem,
+    pub last: Elem,
+    pub check: f64,
+}
+
+/// One substep of a line's interior nodes: reads the positions x^n in `x` and x^{n-1} in `xp`,
+/// writes x^{n+1} of nodes 1..N-1 into `xp` and advances the elements and friction anchors.
+/// The end nodes are left for the caller.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub(crate) fn sweep<W: WaterKinematics>(
+    p: &LineParams,
+    seabed: &SeabedParams,
+    water: &W,
+    x: &[V3],
+    xp: &mut [V3],
+    sigma: &mut [f64],
+    length: &mut [f64],
+    anchor: &mut [[f64; 2]],
+    t: f64,
+    h: f64,
+    xi: f64,
+) -> Sweep {
+    let n = p.segments;
+    let inv_h = 1.0 / h;
+    let mass = p.node_mass;
+    let area = 2.0 * p.contact_area_share;
+    // Velocities are lagged, (x^n - x^{n-1}) / h: the explicit scheme has no x^{n+1} yet.
+    let mut v_j = (x[1] - xp[1]) * inv_h;
+    let mut lo = element(
+        p,
+        x[0],
+        x[1],
+        (x[0] - xp[0]) * inv_h,
+        v_j,
+        &mut sigma[0],
+        &mut length[0],
+    );
+    let first = lo;
+    let mut check = 0.0;
+    for j in 1..n {
+        let xj = x[j];
+        let v_hi = (x[j + 1] - xp[j + 1]) * inv_h;
+        let hi = element(p, xj, x[j + 1], v_j, v_hi, &mut sigma[j], &mut length[j]);
+        let (u, a_w) = water.at_node(j, xj, t);
+        let v_rel = u - v_j;
+        let mut f = hi.e * hi.s - lo.e * lo.s;
+        let mut added = Sym3::default();
+        let (wet_lo, wet_hi) = wet_shares(p, xj.z, lo.e, hi.e);
+        hydro_weight_share::<W>(p, &lo, wet_lo, v_rel, a_w, &mut f, &mut added);
+        hydro_weight_share::<W>(p, &hi, wet_hi, v_rel, a_w, &mut f, &mut added);
+        let (fs, a) = seabed_force(xj, v_j, anchor[j], area, p.shear_damping, seabed);
+        f += fs;
+        anchor[j] = a;
+        let x_new = central_difference(xj, xp[j], f, mass, added, xi, h);
+        check += x_new.x + x_new.y + x_new.z;
+        xp[j] = x_new;
+        lo = hi;
+        v_j = v_hi;
+    }
+    Sweep { first, last: lo, check }
+}
+
+/// Advances one line over one coupling step (`span.substeps` mooring steps), end A fixed and end
+/// B on the fairlead path.
 pub fn step_line<W: WaterKinematics>(
     p: &LineParams,
     seabed: &SeabedParams,
@@ -109,48 +192,14 @@ pub fn step_line<W: WaterKinematics>(
     let (sigma, length, anchor) = (&mut *line.sigma, &mut *line.length, &mut *line.anchor);
     assert!(x.len() == n + 1 && xp.len() == n + 1 && sigma.len() == n && length.len() == n);
     let h = span.h;
-    let inv_h = 1.0 / h;
-    let mass = p.node_mass;
-    let area = 2.0 * p.contact_area_share;
     for m in 0..span.substeps {
         let t = span.t0 + m as f64 * h;
         let fair_new = fairlead_path(span, (m + 1) as f64 / span.substeps as f64);
-        // Velocities are lagged, (x^n - x^{n-1}) / h: the explicit scheme has no x^{n+1} yet.
-        let mut v_j = (x[1] - xp[1]) * inv_h;
-        let mut lo = element(
-            p,
-            x[0],
-            x[1],
-            (x[0] - xp[0]) * inv_h,
-            v_j,
-            &mut sigma[0],
-            &mut length[0],
-        );
-        // Sum of the new coordinates: non-finite if any is; checked once per substep.
-        let mut check = 0.0;
-        for j in 1..n {
-            let xj = x[j];
-            let v_hi = (x[j + 1] - xp[j + 1]) * inv_h;
-            let hi = element(p, xj, x[j + 1], v_j, v_hi, &mut sigma[j], &mut length[j]);
-            let (u, a_w) = water.at_node(j, xj, t);
-            let v_rel = u - v_j;
-            let mut f = hi.e * hi.s - lo.e * lo.s;
-            let mut added = Sym3::default();
-            hydro_weight_share::<W>(p, &lo, v_rel, a_w, &mut f, &mut added);
-            hydro_weight_share::<W>(p, &hi, v_rel, a_w, &mut f, &mut added);
-            let (fs, a) = seabed_force(xj, v_j, anchor[j], area, p.shear_damping, seabed);
-            f += fs;
-            anchor[j] = a;
-            let x_new = central_difference(xj, xp[j], f, mass, added, span.xi, h);
-            check += x_new.x + x_new.y + x_new.z;
-            xp[j] = x_new;
-            lo = hi;
-            v_j = v_hi;
-        }
+        let sw = sweep(p, seabed, water, x, xp, sigma, length, anchor, t, h, span.xi);
         xp[0] = x[0];
         xp[n] = fair_new;
         std::mem::swap(&mut x, &mut xp);
-        if !check.is_finite() {
+        if !sw.check.is_finite() {
             let node = x.iter().position(|xi| !xi.is_finite()).unwrap_or(0);
             return Err(NonFinite { node, time: t + h });
         }
@@ -162,19 +211,54 @@ pub fn step_line<W: WaterKinematics>(
     Ok(())
 }
 
+/// A line end node's share of the loads on the point it is attached to, at its position `x`
+/// and velocity `v`: the end element's axial force on it, and that element's share of weight,
+/// buoyancy, drag, fluid inertia (water `u`, `a_w`) and added mass. Seabed contact is the point's.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub fn end_share<W: WaterKinematics>(
+    p: &LineParams,
+    el: &Elem,
+    end: End,
+    x: V3,
+    v: V3,
+    u: V3,
+    a_w: V3,
+    force: &mut V3,
+    added: &mut Sym3,
+) {
+    // End A's element runs away from the node (+e pulls it along), end B's toward it.
+    let (pull, dz) = match end {
+        End::A => (el.e * el.s, 0.5 * p.l0 * el.e.z),
+        End::B => (-(el.e * el.s), -0.5 * p.l0 * el.e.z),
+    };
+    *force += pull;
+    let wet = if x.z + 0.5 * p.l0 < 0.0 {
+        1.0
+    } else {
+        wet_fraction(x.z, dz)
+    };
+    hydro_weight_share::<W>(p, el, wet, u - v, a_w, force, added);
+}
+
 /// Net forces of a line at its ends, at the current state (step n, lagged velocity).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct EndForces {
-    /// Net non-inertial force on the fairlead node = the line's pull on the platform [N], global
+    /// Net non-inertial force on the node at end B = the line's pull on the platform (or on the
+    /// point it ends at) [N], global
     /// (top element tension and axial damping plus the node's share of wet weight, drag, fluid
     /// inertia and seabed force; MoorDyn's FairTen vector).
     pub fairlead: V3,
     /// Axial force of the bottom element (tension plus axial damping) [N]: AnchTen.
     pub anchor_tension: f64,
-    /// Force of the line on the anchor [N], global.
+    /// Net non-inertial force on the node at end A [N], global, as `fairlead` at end B: the
+    /// line's pull on its anchor or point.
     pub anchor: V3,
     /// Tension of the top element alone [N].
     pub top_tension: f64,
+    /// Positions of end A and end B [m] (where a point's position is read).
+    pub at_a: V3,
+    pub at_b: V3,
 }
 
 /// End forces of a line at time `t` with mooring step `h` (for the lagged velocity).
@@ -194,9 +278,9 @@ pub fn end_forces<W: WaterKinematics>(
     let top = element(p, x[n - 1], x[n], v(n - 1), v(n), &mut s_top, &mut l_top);
     let top_tension = s_top.max(0.0) * p.area * if l_top > p.l0 { 1.0 } else { 0.0 };
     let (u, a_w) = water.at_node(n, x[n], t);
-    let mut f = -(top.e * top.s);
+    let mut f = V3::ZERO;
     let mut added = Sym3::default();
-    hydro_weight_share::<W>(p, &top, u - v(n), a_w, &mut f, &mut added);
+    end_share::<W>(p, &top, End::B, x[n], v(n), u, a_w, &mut f, &mut added);
     // The anchor of a copy: evaluating must not advance the friction state.
     f += seabed_force(
         x[n],
@@ -209,11 +293,25 @@ pub fn end_forces<W: WaterKinematics>(
     .0;
     let (mut s_bot, mut l_bot) = (line.sigma[0], line.length[0]);
     let bot = element(p, x[0], x[1], v(0), v(1), &mut s_bot, &mut l_bot);
+    let (u, a_w) = water.at_node(0, x[0], t);
+    let mut fa = V3::ZERO;
+    end_share::<W>(p, &bot, End::A, x[0], v(0), u, a_w, &mut fa, &mut added);
+    fa += seabed_force(
+        x[0],
+        v(0),
+        line.anchor[0],
+        p.contact_area_share,
+        p.shear_damping,
+        seabed,
+    )
+    .0;
     EndForces {
         fairlead: f,
         anchor_tension: bot.s.abs(),
-        anchor: bot.e * bot.s,
+        anchor: fa,
         top_tension,
+        at_a: x[0],
+        at_b: x[n],
     }
 }
 

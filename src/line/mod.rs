@@ -7,6 +7,8 @@
 
 pub mod catenary;
 pub mod kernel;
+pub mod net_kernel;
+pub mod network;
 pub mod stability;
 pub mod state;
 
@@ -15,6 +17,7 @@ use crate::physics::morison::MorisonShare;
 use crate::physics::seabed::SeabedParams;
 use crate::physics::wet_weight_per_length;
 use crate::vec3::V3;
+use network::{Attach, PointKind, PointParams};
 use serde::{Deserialize, Serialize};
 
 /// Physical and numerical parameters of one line, all SI, derived once from the case.
@@ -48,6 +51,8 @@ pub struct LineParams {
     pub node_mass: f64,
     /// Wet weight per length w [N/m] (Eq. 58).
     pub wet_weight: f64,
+    /// Buoyancy per length rho_w g A [N/m]: what a piece above the surface loses.
+    pub buoyancy: f64,
     /// One node's share of one element's Morison coefficients.
     pub morison: MorisonShare,
     /// Seabed contact area of one node's share of one element, d l0 / 2 [m^2].
@@ -55,10 +60,8 @@ pub struct LineParams {
     /// Damping of a node's friction anchor per unit contact area [Pa s/m] (physics/seabed.rs):
     /// `[seabed] shear_damping`, else [`LineParams::critical_shear_damping`].
     pub shear_damping: f64,
-    /// Anchor position, global [m].
-    pub anchor: V3,
-    /// Fairlead position in the platform body frame about the reference point [m].
-    pub fairlead_body: V3,
+    /// What end A (node 0) and end B (node N) are attached to.
+    pub ends: [Attach; 2],
     /// Line-type name (for messages).
     pub type_name: String,
 }
@@ -121,14 +124,12 @@ fn default_can() -> f64 {
     1.0
 }
 
-/// Where a line runs and how it is cut: its anchor, its fairlead on the platform, its length
-/// and its number of elements.
+/// Where a line runs and how it is cut: what its ends are attached to (an anchor and a fairlead
+/// on the platform, or points of a network), its length and its number of elements.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LineGeometry {
-    /// Anchor position, global [m].
-    pub anchor: V3,
-    /// Fairlead position in the platform body frame about the reference point [m].
-    pub fairlead_body: V3,
+    /// End A (node 0) and end B (node N).
+    pub ends: [Attach; 2],
     /// Unstretched length L [m].
     pub length: f64,
     /// Number of elements N.
@@ -170,6 +171,7 @@ impl LineParams {
             strain,
             node_mass: t.mass_per_length * l0,
             wet_weight: wet_weight_per_length(t.mass_per_length, t.diameter, env.rho_water, env.gravity),
+            buoyancy: env.rho_water * env.gravity * area,
             morison: MorisonShare::new(
                 env.rho_water,
                 t.diameter,
@@ -181,8 +183,7 @@ impl LineParams {
             ),
             contact_area_share: 0.5 * t.diameter * l0,
             shear_damping: 0.0,
-            anchor: g.anchor,
-            fairlead_body: g.fairlead_body,
+            ends: g.ends,
             type_name: t.name.clone(),
         }
     }
@@ -212,12 +213,26 @@ impl LineParams {
     pub fn nodes(&self) -> usize {
         self.segments + 1
     }
+
+    /// Position of end A at rest [m]: the anchor, or a free point's initial guess.
+    pub fn anchor(&self) -> V3 {
+        self.ends[0].position
+    }
+
+    /// Whether end B is a fairlead on the platform (its pull is part of the platform load).
+    pub fn ends_at_fairlead(&self) -> bool {
+        self.ends[1].kind == PointKind::Fairlead
+    }
 }
 
 /// A set of lines sharing one environment and seabed: the whole mooring of one realization.
 #[derive(Clone, Debug)]
 pub struct MooringSystem {
     pub lines: Vec<LineParams>,
+    /// The named points (none for a system of anchor-to-fairlead lines).
+    pub points: Vec<PointParams>,
+    /// Indices into `points` of the free points.
+    pub free: Vec<usize>,
     pub env: Environment,
     pub seabed: SeabedParams,
     /// First node of each line within one realization; last entry = nodes per realization.
@@ -227,7 +242,31 @@ pub struct MooringSystem {
 }
 
 impl MooringSystem {
+    /// A system of lines whose ends attach to no named point.
     pub fn new(lines: Vec<LineParams>, env: Environment, seabed: SeabedParams) -> MooringSystem {
+        MooringSystem::network(lines, vec![], env, seabed)
+    }
+
+    /// A network: `lines` whose ends name `points` (each point's `attached` list is filled here).
+    pub fn network(
+        lines: Vec<LineParams>,
+        mut points: Vec<PointParams>,
+        env: Environment,
+        seabed: SeabedParams,
+    ) -> MooringSystem {
+        for p in &mut points {
+            p.attached.clear();
+        }
+        for (li, l) in lines.iter().enumerate() {
+            for (e, end) in [network::End::A, network::End::B].into_iter().enumerate() {
+                if let Some(pi) = l.ends[e].point {
+                    points[pi].attached.push((li, end));
+                }
+            }
+        }
+        let free = (0..points.len())
+            .filter(|&i| points[i].kind == PointKind::Free)
+            .collect();
         let mut node_offset = vec![0];
         let mut elem_offset = vec![0];
         for l in &lines {
@@ -236,6 +275,8 @@ impl MooringSystem {
         }
         MooringSystem {
             lines,
+            points,
+            free,
             env,
             seabed,
             node_offset,
@@ -249,5 +290,11 @@ impl MooringSystem {
 
     pub fn elems_per_realization(&self) -> usize {
         *self.elem_offset.last().unwrap_or(&0)
+    }
+
+    /// Whether any line ends at a free point (then lines are stepped together, substep by
+    /// substep, with the points between them).
+    pub fn is_network(&self) -> bool {
+        !self.free.is_empty()
     }
 }

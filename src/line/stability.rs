@@ -8,7 +8,8 @@
 //! smaller horizontal inertia). Drag, a damper with no spring, bounds the step at 2 m / c, with c
 //! the drag's slope at the relative speed [`DRAG_SPEED`].
 
-use super::LineParams;
+use super::network::PointParams;
+use super::{LineParams, MooringSystem};
 use crate::physics::seabed::SeabedParams;
 use std::fmt;
 
@@ -25,6 +26,9 @@ pub enum StepLimit {
     SeabedFriction,
     /// Drag at the relative speed [`DRAG_SPEED`].
     Drag,
+    /// A free point at the line's end: its mass (with its lines' end shares) on its lines'
+    /// axial stiffness under their axial damping, or on its seabed contact.
+    FreePoint,
 }
 
 impl fmt::Display for StepLimit {
@@ -35,6 +39,9 @@ impl fmt::Display for StepLimit {
             StepLimit::SeabedContact => "seabed contact stiffness and damping (kbot, cbot)",
             StepLimit::SeabedFriction => "seabed friction anchor (shear stiffness and damping)",
             StepLimit::Drag => "drag at 5 m/s relative speed",
+            StepLimit::FreePoint => {
+                "free point at its end (its mass on its lines' axial stiffness or its seabed contact)"
+            }
         })
     }
 }
@@ -142,6 +149,53 @@ pub fn stable_step(p: &LineParams, seabed: &SeabedParams) -> StableStep {
     }
 }
 
+/// The bound of a free point [s]: its mass, its added mass and half the end node of every line
+/// attached (the point's inertia along any line) on the sum of the end elements' axial stiffness
+/// EA / l0 under their axial damping BA / l0, and on its seabed contact (kbot, cbot on its area
+/// and its lines' end shares).
+pub fn point_step(sys: &MooringSystem, pt: &PointParams) -> f64 {
+    let (mut m, mut k, mut c, mut area) = (pt.own.mass + pt.own.added, 0.0, 0.0, pt.own.seabed_area);
+    for &(li, _) in &pt.attached {
+        let p = &sys.lines[li];
+        m += 0.5 * p.node_mass;
+        k += p.ea / p.l0;
+        c += p.ba / p.l0;
+        area += p.contact_area_share;
+    }
+    if m <= 0.0 {
+        return 0.0;
+    }
+    let w = (k / m).sqrt();
+    let axial = damped_bound(w, if w > 0.0 { c / (2.0 * m * w) } else { 0.0 });
+    let w_sb = (sys.seabed.stiffness * area / m).sqrt();
+    let z_sb = if w_sb > 0.0 {
+        sys.seabed.damping * area / (2.0 * m * w_sb)
+    } else {
+        0.0
+    };
+    axial.min(damped_bound(w_sb, z_sb))
+}
+
+/// The smallest bound over every line and free point of `sys` [s], the term that sets it and the
+/// line (0-based; for a point, its first line).
+pub fn system_step(sys: &MooringSystem) -> (f64, StepLimit, usize) {
+    let (mut limit, mut term, mut line) = (f64::INFINITY, StepLimit::AxialWave, 0);
+    for (i, p) in sys.lines.iter().enumerate() {
+        let (l, t) = stable_step(p, &sys.seabed).limit();
+        if l < limit {
+            (limit, term, line) = (l, t, i);
+        }
+    }
+    for &pi in &sys.free {
+        let pt = &sys.points[pi];
+        let l = point_step(sys, pt);
+        if l < limit {
+            (limit, term, line) = (l, StepLimit::FreePoint, pt.attached[0].0);
+        }
+    }
+    (limit, term, line)
+}
+
 /// Number of substeps k so that `dt / k` is at most `AUTO_FRACTION * limit`.
 pub fn auto_substeps(dt: f64, limit: f64) -> usize {
     let k = (dt / (AUTO_FRACTION * limit) - 1e-9).ceil();
@@ -151,6 +205,7 @@ pub fn auto_substeps(dt: f64, limit: f64) -> usize {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::line::network::Attach;
     use crate::line::{Environment, LineGeometry, LineType};
     use crate::physics::internal_force::StrainMeasure;
     use crate::vec3::V3;
@@ -177,8 +232,10 @@ mod tests {
             nominal_diameter: None,
         };
         let g = LineGeometry {
-            anchor: V3::new(853.87, 0.0, -320.0),
-            fairlead_body: V3::new(5.2, 0.0, -70.0),
+            ends: [
+                Attach::fixed(V3::new(853.87, 0.0, -320.0)),
+                Attach::fairlead(V3::new(5.2, 0.0, -70.0)),
+            ],
             length: 902.2,
             segments: 30,
         };

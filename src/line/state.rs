@@ -31,6 +31,16 @@ pub struct LineMut<'a> {
     pub anchor: &'a mut [[f64; 2]],
 }
 
+/// One realization's state: positions x^n and x^{n-1} and the element and friction state, in the
+/// node and element layout of [`MooringSystem`].
+pub struct NetMut<'a> {
+    pub x: &'a mut [V3],
+    pub x_prev: &'a mut [V3],
+    pub sigma: &'a mut [f64],
+    pub length: &'a mut [f64],
+    pub anchor: &'a mut [[f64; 2]],
+}
+
 /// Shared view of one line's part of a [`BatchState`].
 #[derive(Clone, Copy)]
 pub struct LineRef<'a> {
@@ -111,6 +121,25 @@ impl BatchState {
             length: &mut self.length[e],
             anchor: &mut self.anchor[n],
         }
+    }
+
+    /// Every realization's whole network as disjoint mutable views.
+    pub fn realizations_mut<'a>(&'a mut self, sys: &MooringSystem) -> Vec<NetMut<'a>> {
+        let (npr, epr) = (sys.nodes_per_realization(), sys.elems_per_realization());
+        self.x
+            .chunks_mut(npr)
+            .zip(self.x_prev.chunks_mut(npr))
+            .zip(self.sigma.chunks_mut(epr.max(1)))
+            .zip(self.length.chunks_mut(epr.max(1)))
+            .zip(self.anchor.chunks_mut(npr))
+            .map(|((((x, x_prev), sigma), length), anchor)| NetMut {
+                x,
+                x_prev,
+                sigma,
+                length,
+                anchor,
+            })
+            .collect()
     }
 
     /// All lines of every realization as disjoint mutable views (realization-major, then line).

@@ -5,7 +5,9 @@
 
 pub mod internal_force;
 pub mod morison;
+pub mod point;
 pub mod seabed;
+pub mod surface;
 pub mod update;
 
 /// Wet weight per unit length (Eq. 58): `(rho_l - rho_w) g A = (m_l - rho_w A) g` [N/m].

@@ -38,6 +38,18 @@ impl MorisonShare {
             displaced: half * rho_water * area * l0,
         }
     }
+
+    /// The coefficients of the `wet` fraction of the share (physics/surface.rs).
+    #[inline(always)]
+    pub fn scaled(&self, wet: f64) -> Self {
+        MorisonShare {
+            drag_normal: self.drag_normal * wet,
+            drag_tangential: self.drag_tangential * wet,
+            added_normal: self.added_normal * wet,
+            added_tangential: self.added_tangential * wet,
+            displaced: self.displaced * wet,
+        }
+    }
 }
 
 /// One element's drag share on a node [N]: `v_rel = u_water - v_node`, split along the element's

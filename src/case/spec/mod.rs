@@ -9,9 +9,11 @@ use serde::{Deserialize, Deserializer, Serialize};
 
 mod ensemble;
 mod floating;
+mod network;
 
 pub use ensemble::{EnsembleSpec, FatigueSpec, VarySpec};
 pub use floating::{BodySpec, InitialSpec, MorisonSpec, PlatformSpec, RotorSpec, WavesSpec, WindSpec};
+pub use network::{PointSpec, SectionSpec};
 
 /// A whole case file.
 #[derive(Clone, Debug, Deserialize, Serialize)]
@@ -22,6 +24,9 @@ pub struct CaseFile {
     #[serde(default)]
     pub seabed: SeabedSpec,
     pub line_types: Vec<LineTypeSpec>,
+    /// Points that line ends attach to (networks); none for anchor-to-fairlead lines.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub points: Vec<PointSpec>,
     pub lines: Vec<LineSpec>,
     /// Prescribed motion of the platform reference point; absent = fixed.
     #[serde(default)]
@@ -218,27 +223,41 @@ fn default_cb() -> f64 {
     3.0e5
 }
 
-/// `[[lines]]`.
+/// `[[lines]]`: end A from `anchor` or `from`, end B from `fairlead` or `to`, and either one
+/// `type`, `length` and `segments` or `sections`.
 #[derive(Clone, Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct LineSpec {
-    /// Name of a `[[line_types]]` entry. Required.
-    #[serde(rename = "type")]
-    pub line_type: String,
-    /// Anchor position, global [m]; on or above the seabed. Required.
-    pub anchor: [f64; 3],
-    /// Fairlead position in the platform's body frame about its reference point [m]. Required.
-    pub fairlead: [f64; 3],
-    /// Unstretched length [m]. Required.
-    pub length: f64,
+    /// Name of a `[[line_types]]` entry. Required unless `sections` is given.
+    #[serde(rename = "type", default, skip_serializing_if = "Option::is_none")]
+    pub line_type: Option<String>,
+    /// End A at a fixed anchor, global [m]; on or above the seabed. Or `from`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub anchor: Option<[f64; 3]>,
+    /// End B at a fairlead, in the platform's body frame about its reference point [m]. Or `to`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fairlead: Option<[f64; 3]>,
+    /// End A at the named `[[points]]` entry (fixed or free).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub from: Option<String>,
+    /// End B at the named `[[points]]` entry.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub to: Option<String>,
+    /// Unstretched length [m]. Required unless `sections` is given.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub length: Option<f64>,
     /// Number of elements (at least 1). Default 20.
-    #[serde(default = "default_segments")]
-    pub segments: i64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub segments: Option<i64>,
+    /// A multi-section line from end A to end B, in order: each section becomes a line, joined to
+    /// the next at a free point without mass (named `line<n>_joint<k>`, n this entry's number
+    /// from 1, k the joint's from 1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sections: Option<Vec<SectionSpec>>,
 }
 
-fn default_segments() -> i64 {
-    20
-}
+/// Elements of a line or section that gives no `segments`.
+pub const DEFAULT_SEGMENTS: i64 = 20;
 
 /// `[motion]`: prescribed motion of the platform reference point.
 #[derive(Clone, Debug, Deserialize, Serialize)]

@@ -1,0 +1,468 @@
+//! Mooring networks: free points between lines, the free surface, conservation, the GPU against
+//! the CPU, and bad input. The peer comparisons (MoorPy statics, MoorDyn dynamics) are in
+//! tests/network_peers.rs.
+
+mod common;
+use common::*;
+use std::path::Path;
+use vfmoor::backend::cpu::CpuBackend;
+use vfmoor::backend::LineBackend;
+use vfmoor::case::Case;
+use vfmoor::drive::factory::{self, Water};
+use vfmoor::drive::{fairleads, initial_statics};
+use vfmoor::gpu::backend::GpuOptions;
+use vfmoor::gpu::Precision;
+use vfmoor::line::state::BatchState;
+use vfmoor::motion::Pose;
+use vfmoor::statics;
+use vfmoor::vec3::V3;
+
+const HEAD: &str = "[simulation]\nduration = 10.0\ndt = 0.01\n";
+
+fn statics_of(case: &Case) -> statics::Statics {
+    let st = statics::solve(&case.system, &Pose::default(), &case.water, &case.statics).unwrap();
+    assert!(st.still_moving.is_none(), "{:?}", st.still_moving);
+    st
+}
+
+#[test]
+fn a_line_hanging_from_above_the_surface_carries_its_dry_part_in_air() {
+    // A 60 m chain hangs from a fairlead 10 m above the still water level to a free end without
+    // mass: the fairlead carries the weight in air of its 10 m above the surface and the wet
+    // weight of the 50 m below (closed form; the issue asks 0.5 %). Measured 7.7e-6 relative, and
+    // 8.0e-6 for the same line wholly submerged: the relaxation's residual (the stretch, 3e-5 at
+    // the top with EA 2e9, moves the crossing by 3e-4 m, 4e-6 of the load); tolerance 2.5e-5.
+    let (m, d, rho, g) = (100.0, 0.1, 1025.0, 9.80665);
+    let area = std::f64::consts::PI * d * d / 4.0;
+    let text = format!(
+        "{HEAD}[environment]\ndepth = 200.0\nrho_water = {rho}\ngravity = {g}\n\
+         [[line_types]]\nname = \"c\"\ndiameter = {d}\nmass_per_length = {m}\nea = 2.0e9\naxial_damping = -0.8\n\
+         [[points]]\nname = \"end\"\nkind = \"free\"\nposition = [0.0, 0.0, -45.0]\n\
+         [[lines]]\ntype = \"c\"\nfrom = \"end\"\nfairlead = [0.0, 0.0, 10.0]\nlength = 60.0\nsegments = 30\n\
+         [statics]\ntolerance = 1e-7\nmax_time = 3000.0\n"
+    );
+    let case = case_text(&text, Path::new("hanging.toml"));
+    let st = statics_of(&case);
+    let expected = m * g * 10.0 + (m - rho * area) * g * 50.0;
+    let got = st.lines[0].fairlead_tension;
+    println!(
+        "fairlead {got:.3} N, closed form {expected:.3} N, {:.2e} relative",
+        rel(got, expected)
+    );
+    assert!(rel(got, expected) < 2.5e-5, "{got} vs {expected}");
+    // Wholly submerged instead, the same line carries its wet weight only.
+    let case = case_text(
+        &text
+            .replace("fairlead = [0.0, 0.0, 10.0]", "fairlead = [0.0, 0.0, -10.0]")
+            .replace("-45.0", "-65.0"),
+        Path::new("hanging.toml"),
+    );
+    let got = statics_of(&case).lines[0].fairlead_tension;
+    let wet = (m - rho * area) * g * 60.0;
+    println!("submerged: {got:.3} N, wet weight {wet:.3} N");
+    assert!(rel(got, wet) < 2.5e-5);
+}
+
+#[test]
+fn a_surface_buoy_floats_at_the_draught_that_balances_it() {
+    // A 4 m tall, 6 m3 buoy of 2.5 t holding 40 m of hanging chain (free lower end): rho g V f =
+    // M g + W with W the chain's wet weight, so the wet fraction f = (M g + W) / (rho g V) and the
+    // centre sits at z = (1/2 - f) H (closed form; the issue asks 1 %). The chain's top half
+    // element is under water (f > 1/2). Measured 1.2e-5 m from the draught of 2.79 m (the
+    // relaxation's residual); tolerance 4e-5 m.
+    let (rho, g, h, v, mass) = (1025.0, 9.80665, 4.0, 6.0, 2500.0);
+    let (mc, d) = (50.0, 0.08);
+    let text = format!(
+        "{HEAD}[environment]\ndepth = 200.0\nrho_water = {rho}\ngravity = {g}\n\
+         [[line_types]]\nname = \"c\"\ndiameter = {d}\nmass_per_length = {mc}\nea = 5.0e8\naxial_damping = -0.8\n\
+         [[points]]\nname = \"buoy\"\nkind = \"free\"\nposition = [0.0, 0.0, -1.0]\nmass = {mass}\nvolume = {v}\nheight = {h}\ncd_area = 1.0\nca = 0.5\n\
+         [[points]]\nname = \"end\"\nkind = \"free\"\nposition = [0.0, 0.0, -41.0]\n\
+         [[lines]]\ntype = \"c\"\nfrom = \"end\"\nto = \"buoy\"\nlength = 40.0\nsegments = 20\n\
+         [statics]\ntolerance = 1e-7\nmax_time = 3000.0\n"
+    );
+    let case = case_text(&text, Path::new("buoy.toml"));
+    let st = statics_of(&case);
+    let area = std::f64::consts::PI * d * d / 4.0;
+    let w = (mc - rho * area) * g * 40.0;
+    let f = (mass * g + w) / (rho * g * v);
+    let z = (0.5 - f) * h;
+    let buoy = st.points.iter().find(|p| p.name == "buoy").unwrap();
+    println!(
+        "buoy centre z {:.6} m, closed form {z:.6} m (draught {:.4} m)",
+        buoy.position[2],
+        f * h
+    );
+    assert!(f > 0.5 && f < 1.0);
+    assert!((buoy.position[2] - z).abs() < 4e-5, "{} vs {z}", buoy.position[2]);
+}
+
+/// Two fixed ends 100 m apart joined through a free point of `mass` by two stretched lines,
+/// in vacuum: its case.
+fn two_line_point(mass: f64) -> Case {
+    let text = format!(
+        "[simulation]\nduration = 10.0\ndt = 0.01\nmooring_dt = 0.001\n[environment]\ndepth = 200.0\nrho_water = 0.0\ngravity = 9.80665\n\
+         [seabed]\nstiffness = 0.0\ndamping = 0.0\n\
+         [[line_types]]\nname = \"t\"\ndiameter = 0.05\nmass_per_length = 1.0\nea = 1.0e7\naxial_damping = 0.0\n\
+         [[points]]\nname = \"a\"\nkind = \"fixed\"\nposition = [-50.0, 0.0, -100.0]\n\
+         [[points]]\nname = \"b\"\nkind = \"fixed\"\nposition = [50.0, 0.0, -100.0]\n\
+         [[points]]\nname = \"m\"\nkind = \"free\"\nposition = [0.0, 0.0, -100.0]\nmass = {mass}\n\
+         [[lines]]\ntype = \"t\"\nfrom = \"a\"\nto = \"m\"\nlength = 49.0\nsegments = 10\n\
+         [[lines]]\ntype = \"t\"\nfrom = \"b\"\nto = \"m\"\nlength = 49.0\nsegments = 10\n\
+         [statics]\ntolerance = 1e-8\nmax_time = 3000.0\n"
+    );
+    case_text(&text, Path::new("two_lines.toml"))
+}
+
+/// Masses of every node of one realization as the update sees them: interior nodes their own,
+/// a free point's first end node the point's mass and every attached end's half (its other end
+/// nodes 0: the same particle), fixed ends 0.
+fn particle_masses(case: &Case) -> Vec<f64> {
+    let sys = &case.system;
+    let mut m = vec![0.0; sys.nodes_per_realization()];
+    for (l, p) in sys.lines.iter().enumerate() {
+        for j in 1..p.segments {
+            m[sys.node_offset[l] + j] = p.node_mass;
+        }
+    }
+    for &pi in &sys.free {
+        let pt = &sys.points[pi];
+        let half: f64 = pt.attached.iter().map(|&(l, _)| 0.5 * sys.lines[l].node_mass).sum();
+        m[pt.state_node(&sys.node_offset)] = pt.own.mass + half;
+    }
+    m
+}
+
+#[test]
+fn a_free_point_between_two_lines_in_vacuum_keeps_its_energy() {
+    // Pushed sideways at 1 m/s, the point swings between its lines (period about 2.3 s) with all
+    // damping off; kinetic (centred velocities) + gravity + elastic energy stays constant. The
+    // deviation is taken of the energy the push put in. The issue asks 0.5 % over 100 swings;
+    // measured 2.0e-5 of it over 103 swings; tolerance 6e-5.
+    let case = two_line_point(1000.0);
+    let st = statics_of(&case);
+    let sys = &case.system;
+    let g = 9.80665;
+    let mass = particle_masses(&case);
+    let potential = |x: &[V3]| {
+        let mut e: f64 = x.iter().zip(&mass).map(|(x, m)| m * g * x.z).sum();
+        for (l, p) in sys.lines.iter().enumerate() {
+            let n0 = sys.node_offset[l];
+            for i in 0..p.segments {
+                let s = ((x[n0 + i + 1] - x[n0 + i]).norm() - p.l0) / p.l0;
+                if s > 0.0 {
+                    e += 0.5 * p.ea * s * s * p.l0;
+                }
+            }
+        }
+        e
+    };
+    let e_static = potential(&st.positions);
+    let h = case.mooring.h;
+    let mut state = BatchState::at_rest(sys, &st.positions, 1);
+    let pt = &sys.points[sys.free[0]];
+    for &(l, e) in &pt.attached {
+        let gn = vfmoor::line::network::end_node(&sys.node_offset, l, e);
+        state.x_prev[gn] = state.x[gn] - V3::new(0.0, h, 0.0);
+    }
+    let g0 = pt.state_node(&sys.node_offset);
+    let mut b = CpuBackend::new(sys.clone(), state, case.water, h, 1);
+    let ends: Vec<V3> = sys.lines.iter().map(|p| p.ends[1].position).collect();
+    let mut x_old = b.state().x_prev.clone();
+    let mut x_cur = b.positions(0).unwrap();
+    let (mut e0, mut lo, mut hi) = (None, f64::INFINITY, f64::NEG_INFINITY);
+    let (mut swings, mut y_prev, mut t) = (0, 0.0, 0.0);
+    while swings < 103 && t < 400.0 {
+        b.step(t, &ends, &ends).unwrap();
+        t += h;
+        let x_new = b.positions(0).unwrap();
+        let ke: f64 = (0..x_new.len())
+            .map(|i| 0.5 * mass[i] * ((x_new[i] - x_old[i]) / (2.0 * h)).norm2())
+            .sum();
+        let e = ke + potential(&x_cur);
+        e0.get_or_insert(e);
+        (lo, hi) = (lo.min(e), hi.max(e));
+        if y_prev < 0.0 && x_new[g0].y >= 0.0 {
+            swings += 1;
+        }
+        y_prev = x_new[g0].y;
+        (x_old, x_cur) = (x_cur, x_new);
+    }
+    let e0 = e0.unwrap();
+    let put_in = e0 - e_static;
+    let drift = (hi - e0).max(e0 - lo);
+    println!(
+        "energy put in {put_in:.3} J, largest deviation {drift:.3e} J = {:.2e} of it over {swings} swings in {t:.1} s",
+        drift / put_in
+    );
+    assert!(swings >= 100);
+    assert!(drift < 6e-5 * put_in, "{drift} of {put_in}");
+}
+
+#[test]
+fn an_isolated_network_keeps_its_momentum() {
+    // Three free points joined by two stretched lines, in vacuum without gravity, each point set
+    // moving: no external force, so the total momentum of the particles (the masses the update
+    // uses) stays what it was; internal forces (tension and axial damping) cancel pairwise. In
+    // floating point each step rounds the positions (about 20 m from the origin) by 20 m x 1.1e-16,
+    // which the lagged velocities see divided by h: measured 5.7e-9 of the initial momentum over
+    // 20 s; tolerance 1.7e-8. A spurious net force of 1e-4 N (1e-9 of the line
+    // tensions) would change it by 7e-6.
+    let text =
+        "[simulation]\nduration = 10.0\ndt = 0.01\n[environment]\ndepth = 500.0\nrho_water = 0.0\ngravity = 0.0\n\
+         [[line_types]]\nname = \"t\"\ndiameter = 0.05\nmass_per_length = 2.0\nea = 1.0e6\naxial_damping = -0.2\n\
+         [[points]]\nname = \"p\"\nkind = \"free\"\nposition = [-15.0, -10.0, -5.0]\nmass = 500.0\n\
+         [[points]]\nname = \"q\"\nkind = \"free\"\nposition = [15.0, -5.0, -5.0]\nmass = 800.0\n\
+         [[points]]\nname = \"r\"\nkind = \"free\"\nposition = [25.0, 20.0, 0.0]\nmass = 300.0\n\
+         [[lines]]\ntype = \"t\"\nfrom = \"p\"\nto = \"q\"\nlength = 28.0\nsegments = 8\n\
+         [[lines]]\ntype = \"t\"\nfrom = \"q\"\nto = \"r\"\nlength = 25.0\nsegments = 6\n";
+    let case = case_text(text, Path::new("isolated.toml"));
+    let sys = &case.system;
+    let h = case.mooring.h;
+    let start: Vec<V3> = sys.points.iter().map(|p| p.position).collect();
+    let speed = [
+        V3::new(0.3, -0.2, 0.1),
+        V3::new(-0.1, 0.4, 0.0),
+        V3::new(0.2, 0.0, -0.3),
+    ];
+    let (mut x, mut xp) = (vec![], vec![]);
+    for p in &sys.lines {
+        let (a, b) = (p.ends[0].point.unwrap(), p.ends[1].point.unwrap());
+        for j in 0..=p.segments {
+            let s = j as f64 / p.segments as f64;
+            let xj = start[a].lerp(start[b], s);
+            x.push(xj);
+            xp.push(xj - (speed[a] * (1.0 - s) + speed[b] * s) * h);
+        }
+    }
+    let mut state = BatchState::at_rest(sys, &x, 1);
+    state.x_prev = xp;
+    let mass = particle_masses(&case);
+    let mut b = CpuBackend::new(sys.clone(), state, case.water, h, case.mooring.substeps);
+    let momentum = |b: &CpuBackend| {
+        let s = b.state();
+        (0..mass.len()).fold(V3::ZERO, |acc, i| acc + (s.x[i] - s.x_prev[i]) * (mass[i] / h))
+    };
+    let p0 = momentum(&b);
+    let ends = vec![V3::ZERO; sys.lines.len()];
+    let mut worst: f64 = 0.0;
+    for n in 0..2000 {
+        b.step(n as f64 * case.dt, &ends, &ends).unwrap();
+        worst = worst.max((momentum(&b) - p0).norm());
+    }
+    println!(
+        "momentum {:?} kg m/s, largest change {worst:.3e} = {:.2e} of it",
+        p0.to_array(),
+        worst / p0.norm()
+    );
+    assert!(worst < 1.7e-8 * p0.norm());
+}
+
+/// FairTen of every line and every free point's position (flattened per realization) at every
+/// output sample over `duration`, realization r's surge scaled by `amplitude(r)`.
+fn series(case: &Case, b: &mut dyn LineBackend, duration: f64, amplitude: &dyn Fn(usize) -> f64) -> Vec<Vec<f64>> {
+    let n_lines = case.system.lines.len();
+    let rc = b.realizations();
+    let pose = |t: f64, r: usize| {
+        let mut d = case.motion.dofs_at(t);
+        d[0] *= amplitude(r);
+        Pose::from_dofs_deg(d)
+    };
+    let fill = |t: f64, out: &mut Vec<V3>| {
+        for r in 0..rc {
+            fairleads(case, &pose(t, r), &mut out[r * n_lines..(r + 1) * n_lines]);
+        }
+    };
+    let (mut from, mut to) = (vec![V3::ZERO; n_lines * rc], vec![V3::ZERO; n_lines * rc]);
+    fill(0.0, &mut from);
+    let mut rows = vec![];
+    let sys = case.system.clone();
+    for n in 0..(duration / case.dt).round() as usize {
+        let t0 = n as f64 * case.dt;
+        fill(t0 + case.dt, &mut to);
+        b.step(t0, &from, &to).unwrap();
+        std::mem::swap(&mut from, &mut to);
+        if (n + 1) % case.output_every == 0 {
+            let f = b.end_forces();
+            let mut row: Vec<f64> = f.iter().map(|e| e.fairlead.norm()).collect();
+            for r in 0..rc {
+                for &pi in &sys.free {
+                    let (l, e) = sys.points[pi].attached[0];
+                    let ef = &f[r * n_lines + l];
+                    let x = if e == vfmoor::line::network::End::A {
+                        ef.at_a
+                    } else {
+                        ef.at_b
+                    };
+                    row.extend(x.to_array());
+                }
+            }
+            rows.push(row);
+        }
+    }
+    rows
+}
+
+#[test]
+fn every_network_case_runs_the_same_on_the_gpu() {
+    // The three shipped networks for 20 s on the GPU against the CPU: FairTen of every line and
+    // every free point's position. The issue asks f64 within 1e-8 relative and f32 within 0.5 %
+    // of the static tension. Measured (lavapipe): FairTen f64 9.9e-11 of the static tension
+    // (clump), 4.7e-10 (semitaut), 3.1e-11 (delta); f32 2.4e-4, 9.0e-4, 6.2e-5; positions f64
+    // within 1.5e-9 m, f32 within 1.8e-5 m. Tolerances 1e-8 and 0.5 % as asked (the f32 one is
+    // 5.6x the worst), positions 5e-9 m and 6e-5 m (3x).
+    let Some(ctx) = gpu() else { return };
+    for name in ["clump.toml", "semitaut_network.toml", "oc3_delta.toml"] {
+        let case = case(name, &[]);
+        let st = initial_statics(&case).unwrap();
+        let t_static = st.lines.iter().map(|l| l.fairlead_tension).fold(0.0, f64::max);
+        let n_lines = case.system.lines.len();
+        let one = |_: usize| 1.0;
+        let cpu = series(
+            &case,
+            factory::cpu_backend(&case, &st, 1, Water::of(&case)).unwrap().as_mut(),
+            20.0,
+            &one,
+        );
+        for (prec, tol, pos_tol) in [(Precision::F64, 1e-8, 5e-9), (Precision::F32, 5e-3, 6e-5)] {
+            if prec == Precision::F64 && !ctx.adapter.shader_f64 {
+                continue;
+            }
+            let opts = GpuOptions {
+                precision: prec,
+                ..Default::default()
+            };
+            let mut g = factory::gpu_backend(&case, &st, 1, Water::of(&case), ctx.clone(), opts).unwrap();
+            let gpu = series(&case, &mut g, 20.0, &one);
+            let (mut ten, mut pos): (f64, f64) = (0.0, 0.0);
+            for (a, b) in cpu.iter().zip(&gpu) {
+                for (i, (x, y)) in a.iter().zip(b).enumerate() {
+                    if i < n_lines {
+                        ten = ten.max((x - y).abs());
+                    } else {
+                        pos = pos.max((x - y).abs());
+                    }
+                }
+            }
+            let ten_rel = ten / t_static;
+            println!("{name} {prec}: FairTen within {ten:.3e} N = {ten_rel:.2e} of the static {t_static:.0} N, points within {pos:.2e} m");
+            assert!(ten_rel < tol, "{name} {prec}: {ten_rel}");
+            assert!(pos < pos_tol, "{name} {prec}: points {pos} m");
+        }
+    }
+}
+
+#[test]
+fn a_gpu_batch_of_networks_steps_each_as_alone() {
+    // Three realizations of the semi-taut network with surges of 0.5, 1 and 1.5 times the case's
+    // in one GPU batch against each on its own: the batch shares nothing between realizations
+    // but the parameters. Measured identical (0 difference); the tolerance 1e-12 relative allows
+    // for a different order of reductions on another device.
+    let Some(ctx) = gpu() else { return };
+    let case = case("semitaut_network.toml", &[]);
+    let st = initial_statics(&case).unwrap();
+    let prec = if ctx.adapter.shader_f64 {
+        Precision::F64
+    } else {
+        Precision::F32
+    };
+    let opts = GpuOptions {
+        precision: prec,
+        ..Default::default()
+    };
+    let scale = |r: usize| 0.5 * (r + 1) as f64;
+    let mut batch = factory::gpu_backend(&case, &st, 3, Water::of(&case), ctx.clone(), opts.clone()).unwrap();
+    let all = series(&case, &mut batch, 5.0, &scale);
+    let n_lines = case.system.lines.len();
+    let n_pts = 3 * case.system.free.len();
+    let mut worst: f64 = 0.0;
+    for r in 0..3 {
+        let mut one = factory::gpu_backend(&case, &st, 1, Water::of(&case), ctx.clone(), opts.clone()).unwrap();
+        let alone = series(&case, &mut one, 5.0, &|_| scale(r));
+        for (a, b) in all.iter().zip(&alone) {
+            let ten = a[r * n_lines..(r + 1) * n_lines].iter().zip(&b[..n_lines]);
+            let pos = a[3 * n_lines + r * n_pts..3 * n_lines + (r + 1) * n_pts]
+                .iter()
+                .zip(&b[n_lines..]);
+            for (x, y) in ten.chain(pos) {
+                worst = worst.max((x - y).abs() / y.abs().max(1.0));
+            }
+        }
+    }
+    println!("batch of 3 against each alone: {worst:.2e} relative");
+    assert!(worst < 1e-12);
+}
+
+fn bad(text: &str) -> String {
+    match Case::from_str(text, Path::new("net.toml"), &[]) {
+        Ok(_) => panic!("accepted:\n{text}"),
+        Err(e) => e.to_string(),
+    }
+}
+
+#[test]
+fn bad_networks_are_refused_naming_the_key() {
+    let base = "[simulation]\nduration = 10.0\n[environment]\ndepth = 100.0\n\
+         [[line_types]]\nname = \"c\"\ndiameter = 0.1\nmass_per_length = 50.0\nea = 5.0e8\n\
+         [[points]]\nname = \"a\"\nkind = \"fixed\"\nposition = [100.0, 0.0, -100.0]\n\
+         [[points]]\nname = \"f\"\nkind = \"fairlead\"\nposition = [0.0, 0.0, -10.0]\n\
+         [[points]]\nname = \"m\"\nkind = \"free\"\nposition = [50.0, 0.0, -90.0]\nmass = 100.0\n";
+    let two = "[[lines]]\ntype = \"c\"\nfrom = \"a\"\nto = \"m\"\nlength = 60.0\n\
+         [[lines]]\ntype = \"c\"\nfrom = \"m\"\nto = \"f\"\nlength = 90.0\n";
+    assert!(Case::from_str(&format!("{base}{two}"), Path::new("net.toml"), &[]).is_ok());
+    let cases: Vec<(String, &str, &str)> = vec![
+        (
+            format!("{base}{}", two.replace("to = \"m\"", "to = \"n\"")),
+            "lines[0].to",
+            "\"n\" is not a defined point",
+        ),
+        (
+            format!("{base}{two}[[points]]\nname = \"lone\"\nkind = \"fixed\"\nposition = [0.0, 50.0, -100.0]\n"),
+            "points[3]",
+            "attached to no line",
+        ),
+        (
+            format!("{base}{two}[[points]]\nname = \"drift\"\nkind = \"free\"\nposition = [0.0, 50.0, -50.0]\n"),
+            "points[3]",
+            "attached to no line",
+        ),
+        (
+            format!("{base}{two}[[lines]]\ntype = \"c\"\nfrom = \"a\"\nto = \"f\"\nlength = 80.0\n"),
+            "lines[2].length",
+            "cannot reach from end A to end B",
+        ),
+        (
+            format!("{}{two}", base.replace("mass = 100.0", "mass = -1.0")),
+            "points[2].mass",
+            "must be zero or positive",
+        ),
+        (
+            format!("{}{two}", base.replace("mass = 100.0", "volume = -2.0")),
+            "points[2].volume",
+            "must be zero or positive",
+        ),
+        (
+            format!(
+                "{base}{}",
+                two.replace("from = \"m\"\nto = \"f\"", "from = \"f\"\nto = \"m\"")
+            ),
+            "lines[1].from",
+            "is a fairlead",
+        ),
+        (
+            format!(
+                "{base}{}",
+                two.replace("from = \"a\"", "from = \"a\"\nanchor = [1.0, 0.0, -100.0]")
+            ),
+            "lines[0].from",
+            "is given with `anchor`",
+        ),
+    ];
+    for (text, key, problem) in cases {
+        let msg = bad(&text);
+        println!("{msg}\n");
+        assert!(
+            msg.contains(&format!("`{key}`")) && msg.contains(problem) && msg.contains("fix:"),
+            "{msg}"
+        );
+    }
+}
