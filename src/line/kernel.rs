@@ -92,13 +92,29 @@ pub fn hydro_weight_share<W: WaterKinematics>(
     force: &mut V3,
     added: &mut Sym3,
 ) {
-    let c = if wet < 1.0 { p.morison.scaled(wet) } else { p.morison };
-    *force += drag_share(v_rel, el.e, &c);
-    if W::ACCELERATES {
-        *force += fluid_inertia_share(a_water, el.e, &c);
+    if wet < 1.0 {
+        let c = p.morison.scaled(wet);
+        *force += drag_share(v_rel, el.e, &c);
+        if W::ACCELERATES {
+            *force += fluid_inertia_share(a_water, el.e, &c);
+        }
+        force.z -= 0.5 * (p.wet_weight + (1.0 - wet) * p.buoyancy) * p.l0;
+        *added = add_added_mass_share(*added, el.e, &c);
+    } else {
+        wet_share::<W>(p, el, v_rel, a_water, force, added);
     }
-    force.z -= 0.5 * (p.wet_weight + (1.0 - wet) * p.buoyancy) * p.l0;
-    *added = add_added_mass_share(*added, el.e, &c);
+}
+
+/// [`hydro_weight_share`] of a share wholly under water (the path of every node deeper than half
+/// an element: the same operations as with `wet` = 1).
+#[inline(always)]
+fn wet_share<W: WaterKinematics>(p: &LineParams, el: &Elem, v_rel: V3, a_water: V3, force: &mut V3, added: &mut Sym3) {
+    *force += drag_share(v_rel, el.e, &p.morison);
+    if W::ACCELERATES {
+        *force += fluid_inertia_share(a_water, el.e, &p.morison);
+    }
+    force.z -= 0.5 * p.wet_weight * p.l0;
+    *added = add_added_mass_share(*added, el.e, &p.morison);
 }
 
 /// The wet fractions of a node's shares of its lower and upper elements, at height `z`; 1 for
@@ -163,9 +179,15 @@ pub(crate) fn sweep<W: WaterKinematics>(
         let v_rel = u - v_j;
         let mut f = hi.e * hi.s - lo.e * lo.s;
         let mut added = Sym3::default();
-        let (wet_lo, wet_hi) = wet_shares(p, xj.z, lo.e, hi.e);
-        hydro_weight_share::<W>(p, &lo, wet_lo, v_rel, a_w, &mut f, &mut added);
-        hydro_weight_share::<W>(p, &hi, wet_hi, v_rel, a_w, &mut f, &mut added);
+        if xj.z + 0.5 * p.l0 < 0.0 {
+            // Deeper than half an element: both shares wholly wet (wet_shares).
+            wet_share::<W>(p, &lo, v_rel, a_w, &mut f, &mut added);
+            wet_share::<W>(p, &hi, v_rel, a_w, &mut f, &mut added);
+        } else {
+            let (wet_lo, wet_hi) = wet_shares(p, xj.z, lo.e, hi.e);
+            hydro_weight_share::<W>(p, &lo, wet_lo, v_rel, a_w, &mut f, &mut added);
+            hydro_weight_share::<W>(p, &hi, wet_hi, v_rel, a_w, &mut f, &mut added);
+        }
         let (fs, a) = seabed_force(xj, v_j, anchor[j], area, p.shear_damping, seabed);
         f += fs;
         anchor[j] = a;
