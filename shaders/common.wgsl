@@ -60,7 +60,8 @@ struct Globals {
     // the kinematics' time t_kin - t_epoch and t_kin [s] (see airy_at)
     wave_dt: real,
     wave_t: real,
-    _pad0: real,
+    // a bound on every sea's surface elevation [m] (0 in still water)
+    surface_bound: real,
     _pad1: real,
 }
 

@@ -114,10 +114,32 @@ fn airy_at(pos: vec3<real>, count: u32, base: u32, tw: vec2<real>) -> WaterKin {
         ah = ah + aw1 * c.y * f.x * sc.x;
         aw = aw - aw1 * c.y * f.y * sc.y;
     }
-    // Ramp (CPU twin: Waves::ramp_factor): 0.5 (1 - cos(pi t / T)) for t < T.
-    var r = real(1.0);
-    if (field.w > 0.0 && tw.y < field.w) {
-        r = 0.5 * (1.0 - sin_cos_r(3.14159265358979323846 * tw.y / field.w).y);
-    }
+    let r = ramp_at(field.w, tw.y);
     return WaterKin(vec3<real>(uh * field.x, uh * field.y, w) * r, vec3<real>(ah * field.x, ah * field.y, aw) * r);
+}
+
+// The wave ramp at t for a ramp time `ramp` (CPU twin: Waves::ramp_factor): 0.5 (1 - cos(pi t /
+// T)) for t < T.
+fn ramp_at(ramp: real, t: real) -> real {
+    if (ramp > 0.0 && t < ramp) {
+        return 0.5 * (1.0 - sin_cos_r(3.14159265358979323846 * t / ramp).y);
+    }
+    return real(1.0);
+}
+
+// The free surface's height over the still water level at the horizontal position of pos of the
+// sea at wave_components[base], at t = t_e + tw.x = tw.y (CPU twin: Waves::elevation).
+fn surface_at(pos: vec3<real>, count: u32, base: u32, tw: vec2<real>) -> real {
+    if (count == 0u) {
+        return real(0.0);
+    }
+    let field = wave_components[base];
+    let s = pos.x * field.x + pos.y * field.y;
+    var eta = real(0.0);
+    for (var j = 0u; j < count; j++) {
+        let c = wave_components[base + 1u + 2u * j];
+        let d = wave_components[base + 2u + 2u * j];
+        eta = eta + d.z * sin_cos_r(c.z * s + (c.w - c.y * tw.x)).y;
+    }
+    return eta * ramp_at(field.w, tw.y);
 }

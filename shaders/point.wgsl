@@ -27,9 +27,10 @@ struct PointLoad {
     added: real,
 }
 
-// The point's own load at x moving at v in water u, a_w, and its isotropic added mass.
-fn point_load(c: PointConst, x: vec3<real>, v: vec3<real>, u: vec3<real>, a_w: vec3<real>) -> PointLoad {
-    let f = point_wet_fraction(x.z, c.height);
+// The point's own load at height z above the free surface moving at v in water u, a_w, and its
+// isotropic added mass.
+fn point_load(c: PointConst, z: real, v: vec3<real>, u: vec3<real>, a_w: vec3<real>) -> PointLoad {
+    let f = point_wet_fraction(z, c.height);
     let v_rel = u - v;
     var force = v_rel * (f * c.drag * sqrt(dot(v_rel, v_rel))) + a_w * (f * (c.displaced + c.added));
     force.z = force.z + f * c.buoyancy - c.weight;
@@ -38,8 +39,9 @@ fn point_load(c: PointConst, x: vec3<real>, v: vec3<real>, u: vec3<real>, a_w: v
 
 // A line end node's share of the loads on the point it is attached to: the end element's force
 // `el` (e, tension + damping) on it and that element's share of weight, buoyancy, drag, fluid
-// inertia and added mass. `is_b`: end B (the element runs toward the node).
-fn end_share(p: LineReal, el: vec4<real>, is_b: bool, x: vec3<real>, v: vec3<real>, u: vec3<real>, a_w: vec3<real>, acc: NodeLoad) -> NodeLoad {
+// inertia and added mass, at height z above the free surface. `is_b`: end B (the element runs
+// toward the node).
+fn end_share(p: LineReal, el: vec4<real>, is_b: bool, z: real, v: vec3<real>, u: vec3<real>, a_w: vec3<real>, acc: NodeLoad) -> NodeLoad {
     var pull = el.xyz * el.w;
     var dz = 0.5 * p.l0 * el.z;
     if (is_b) {
@@ -47,8 +49,8 @@ fn end_share(p: LineReal, el: vec4<real>, is_b: bool, x: vec3<real>, v: vec3<rea
         dz = -dz;
     }
     var wet = real(1.0);
-    if (x.z + 0.5 * p.l0 >= 0.0) {
-        wet = wet_fraction(x.z, dz);
+    if (z + 0.5 * p.l0 >= 0.0) {
+        wet = wet_fraction(z, dz);
     }
     return element_share(p, el.xyz, wet, u - v, a_w, NodeLoad(acc.force + pull, acc.added));
 }

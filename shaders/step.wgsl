@@ -67,6 +67,23 @@ fn node_water(g: Globals, gn: u32, pos: vec3<real>) -> WaterKin {
     return water_at(g, pos);
 }
 
+// The first record of the sea of global node gn's realization in wave_components.
+fn sea_base(gn: u32) -> u32 {
+    let r = counts.first_realization + gn / counts.nodes_per_realization;
+    return r * counts.sea_per_realization * (2u * counts.wave_count + 1u);
+}
+
+// The height of pos (global node gn) above the free surface at time t, where `reach` above it
+// matters: a point deeper than reach under the lowest surface keeps its own height (CPU twin:
+// height_above_surface in src/kinematics.rs).
+fn height_above(g: Globals, gn: u32, pos: vec3<real>, reach: real, t: real) -> real {
+    if (pos.z + reach < -g.surface_bound) {
+        return pos.z;
+    }
+    let tw = vec2<real>(g.wave_dt + (t - g.wave_t), t);
+    return pos.z - surface_at(pos, counts.wave_count, sea_base(gn), tw);
+}
+
 // A node's step: the increment x^{n+1} - x^n and its friction anchor (from its reference) after it.
 struct NodeStep {
     incr: vec3<real>,
@@ -74,15 +91,15 @@ struct NodeStep {
 }
 
 // The step of an interior node from its state (displacement, increment and friction anchor, all
-// from its reference) and its two elements' forces.
-fn node_increment(p: LineReal, g: Globals, gn: u32, node_ref: vec4<real>, disp: vec3<real>, incr: vec3<real>, anchor: vec2<real>, lo: vec4<real>, hi: vec4<real>) -> NodeStep {
+// from its reference) and its two elements' forces, at time t.
+fn node_increment(p: LineReal, g: Globals, gn: u32, node_ref: vec4<real>, disp: vec3<real>, incr: vec3<real>, anchor: vec2<real>, lo: vec4<real>, hi: vec4<real>, t: real) -> NodeStep {
     let h = g.h;
     let v = incr * g.inv_h;
     let gap = node_ref.z + disp.z;
     let pos = vec3<real>(node_ref.x + disp.x, node_ref.y + disp.y, gap + g.seabed_z);
     let w = node_water(g, gn, pos);
     let v_rel = w.velocity - v;
-    let wet = wet_shares(p.l0, pos.z, lo.xyz, hi.xyz);
+    let wet = wet_shares(p.l0, height_above(g, gn, pos, 0.5 * p.l0, t), lo.xyz, hi.xyz);
     var load = NodeLoad(hi.xyz * hi.w - lo.xyz * lo.w, sym3_zero());
     load = element_share(p, lo.xyz, wet.x, v_rel, w.acceleration, load);
     load = element_share(p, hi.xyz, wet.y, v_rel, w.acceleration, load);
@@ -161,7 +178,7 @@ fn step_wg(@builtin(workgroup_id) wid: vec3<u32>, @builtin(num_workgroups) nwg: 
         for (var j = lid + 1u; j < n; j += WG_SIZE) {
             let node_ref = refs[info.node_offset + j];
             let anchor = vec2<real>(wd[j].w, wi[j].w);
-            let s = node_increment(p, g, nb + j, node_ref, wd[j].xyz, wi[j].xyz, anchor, we[j - 1u], we[j]);
+            let s = node_increment(p, g, nb + j, node_ref, wd[j].xyz, wi[j].xyz, anchor, we[j - 1u], we[j], g.t0 + real(m) * g.h);
             let disp = wd[j].xyz + s.incr;
             if (!finite3(disp)) {
                 raise_flag(nb + j, m);
@@ -241,7 +258,7 @@ fn nodes_pass(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgr
         return;
     }
     let ge = r * counts.elems_per_realization + info.elem_offset + j;
-    let s = node_increment(lines[l], globals, gn, node_ref, disp, i4.xyz, vec2<real>(d4.w, i4.w), elems[2u * (ge - 1u) + 1u], elems[2u * ge + 1u]);
+    let s = node_increment(lines[l], globals, gn, node_ref, disp, i4.xyz, vec2<real>(d4.w, i4.w), elems[2u * (ge - 1u) + 1u], elems[2u * ge + 1u], globals.t0 + real(m) * globals.h);
     let x = disp + s.incr;
     if (!finite3(x)) {
         raise_flag(gn, m);
@@ -286,7 +303,13 @@ fn points_pass(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workg
     let pos = vec3<real>(node_ref.x + d4.x, node_ref.y + d4.y, gap + g.seabed_z);
     let v = i4.xyz * g.inv_h;
     let w = node_water(g, gn0, pos);
-    let own = point_load(pc, pos, v, w.velocity, w.acceleration);
+    // The point and its lines' end shares: the highest reach of either above it.
+    var reach = 0.5 * pc.height;
+    for (var a = 0u; a < n_att; a++) {
+        reach = max(reach, 0.5 * lines[u32(refs[first + a].x)].l0);
+    }
+    let z = height_above(g, gn0, pos, reach, g.t0 + real(substep.m) * g.h);
+    let own = point_load(pc, z, v, w.velocity, w.acceleration);
     var load = NodeLoad(own.force, Sym3(vec3<real>(own.added, own.added, own.added), vec3<real>(0.0, 0.0, 0.0)));
     var mass = pc.mass;
     var area = pc.seabed_area;
@@ -297,7 +320,7 @@ fn points_pass(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workg
         let p = lines[l];
         let is_b = at.y > 0.5;
         let ge = r * counts.elems_per_realization + info.elem_offset + select(0u, info.segments - 1u, is_b);
-        load = end_share(p, elems[2u * ge + 1u], is_b, pos, v, w.velocity, w.acceleration, load);
+        load = end_share(p, elems[2u * ge + 1u], is_b, z, v, w.velocity, w.acceleration, load);
         mass = mass + 0.5 * p.node_mass;
         area = area + p.contact_area_share;
     }
@@ -345,7 +368,7 @@ fn end_forces(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgr
     let gap = node_ref.z + dn.z;
     let pos = vec3<real>(node_ref.x + dn.x, node_ref.y + dn.y, gap + g.seabed_z);
     let w = node_water(g, nb + n, pos);
-    let fb = end_share(p, top, true, pos, vn, w.velocity, w.acceleration, NodeLoad(vec3<real>(0.0, 0.0, 0.0), sym3_zero()));
+    let fb = end_share(p, top, true, height_above(g, nb + n, pos, 0.5 * p.l0, g.wave_t), vn, w.velocity, w.acceleration, NodeLoad(vec3<real>(0.0, 0.0, 0.0), sym3_zero()));
     let f = fb.force + seabed_force(gap, vn, dn.xy - vec2<real>(dn4.w, in4.w), p.contact_area_share, p.shear_damping, seabed_params(g)).force;
     // Bottom element, and end A's node load as end B's.
     let d04 = nodes[2u * nb];
@@ -358,7 +381,7 @@ fn end_forces(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgr
     let gap0 = ref0.z + d04.z;
     let pos0 = vec3<real>(ref0.x + d04.x, ref0.y + d04.y, gap0 + g.seabed_z);
     let w0 = node_water(g, nb, pos0);
-    let fa = end_share(p, bot, false, pos0, v0, w0.velocity, w0.acceleration, NodeLoad(vec3<real>(0.0, 0.0, 0.0), sym3_zero()));
+    let fa = end_share(p, bot, false, height_above(g, nb, pos0, 0.5 * p.l0, g.wave_t), v0, w0.velocity, w0.acceleration, NodeLoad(vec3<real>(0.0, 0.0, 0.0), sym3_zero()));
     let f0 = fa.force + seabed_force(gap0, v0, d04.xy - vec2<real>(d04.w, i04.w), p.contact_area_share, p.shear_damping, seabed_params(g)).force;
     let o = counts.out_stride * inst;
     out[o] = vec4<real>(f, abs(bot.w));
@@ -386,7 +409,7 @@ fn kinematics_pass(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_w
     }
     let pos = vec3<real>(node_ref.x + d.x, node_ref.y + d.y, node_ref.z + d.z + globals.seabed_z);
     let r = counts.first_realization + gn / counts.nodes_per_realization;
-    let base = r * counts.sea_per_realization * (2u * counts.wave_count + 1u);
+    let base = sea_base(gn);
     let w = airy_at(pos, counts.wave_count, base, vec2<real>(globals.wave_dt, globals.wave_t));
     kin[2u * gn] = vec4<real>(w.velocity + globals.current.xyz, 0.0);
     kin[2u * gn + 1u] = vec4<real>(w.acceleration, 0.0);

@@ -17,7 +17,7 @@ struct TestCounts {
 @group(0) @binding(B_WAVE_COMPONENTS) var<storage, read> wave_components: array<vec4<real>>;
 
 // in: position, (count, base, t - t_epoch, t), unused -> out: velocity, acceleration,
-// (sin, cos, exp) of in[3].xyz's x, y
+// (sin, cos, exp) of in[3].xyz's x, y, (surface elevation, 0, 0, 0)
 @compute @workgroup_size(WG_SIZE)
 fn test_kinematics(@builtin(global_invocation_id) gid: vec3<u32>) {
     let c = gid.x;
@@ -31,6 +31,7 @@ fn test_kinematics(@builtin(global_invocation_id) gid: vec3<u32>) {
     test_out[c * OUT_STRIDE + 1u] = vec4<real>(w.acceleration, 0.0);
     let sc = sin_cos_r(test_in[b + 3u].x);
     test_out[c * OUT_STRIDE + 2u] = vec4<real>(sc, exp_r(test_in[b + 3u].y), 0.0);
+    test_out[c * OUT_STRIDE + 3u] = vec4<real>(surface_at(test_in[b].xyz, u32(k.x), u32(k.y), k.zw), 0.0, 0.0, 0.0);
 }
 
 const IN_STRIDE: u32 = 5u;
@@ -105,7 +106,7 @@ fn test_end_share(@builtin(global_invocation_id) gid: vec3<u32>) {
     }
     let b = c * IN_STRIDE;
     let x = test_in[b + 1u];
-    let l = end_share(lines[0], test_in[b], x.w > 0.5, x.xyz, test_in[b + 2u].xyz, test_in[b + 3u].xyz, test_in[b + 4u].xyz, NodeLoad(vec3<real>(0.0, 0.0, 0.0), sym3_zero()));
+    let l = end_share(lines[0], test_in[b], x.w > 0.5, x.z, test_in[b + 2u].xyz, test_in[b + 3u].xyz, test_in[b + 4u].xyz, NodeLoad(vec3<real>(0.0, 0.0, 0.0), sym3_zero()));
     test_out[c * OUT_STRIDE] = vec4<real>(l.force, 0.0);
     test_out[c * OUT_STRIDE + 1u] = vec4<real>(l.added.d, 0.0);
     test_out[c * OUT_STRIDE + 2u] = vec4<real>(l.added.o, 0.0);
@@ -139,6 +140,6 @@ fn test_point(@builtin(global_invocation_id) gid: vec3<u32>) {
     let v = test_in[b + 3u];
     let u = test_in[b + 4u];
     let pc = PointConst(k0.x, k0.y, k0.z, k0.w, k1.x, k1.y, 0.0, k1.z);
-    let l = point_load(pc, x.xyz, v.xyz, u.xyz, vec3<real>(x.w, v.w, u.w));
+    let l = point_load(pc, x.z, v.xyz, u.xyz, vec3<real>(x.w, v.w, u.w));
     test_out[c * OUT_STRIDE] = vec4<real>(l.force, l.added);
 }

@@ -18,6 +18,33 @@ pub trait WaterKinematics: Send + Sync {
         let _ = node;
         self.at(x, t)
     }
+
+    /// The free surface's height [m] over the still water level at the horizontal position of
+    /// `x` at time `t` (0: still water).
+    #[inline(always)]
+    fn surface(&self, x: V3, t: f64) -> f64 {
+        let _ = (x, t);
+        0.0
+    }
+
+    /// A bound on |surface| everywhere and always [m]: a point lower than this under the still
+    /// water level is under water without evaluating it.
+    #[inline(always)]
+    fn surface_bound(&self) -> f64 {
+        0.0
+    }
+}
+
+/// The height of `x` [m] above the free surface, where `reach` [m] above it matters (a node's
+/// shares reach half an element up, a point half its height): a point deeper than `reach` below
+/// the lowest the surface goes is given its own height, which is as wet.
+#[inline(always)]
+pub fn height_above_surface<W: WaterKinematics>(water: &W, x: V3, t: f64, reach: f64) -> f64 {
+    if x.z + reach < -water.surface_bound() {
+        x.z
+    } else {
+        x.z - water.surface(x, t)
+    }
 }
 
 impl<T: WaterKinematics> WaterKinematics for &T {
@@ -32,17 +59,29 @@ impl<T: WaterKinematics> WaterKinematics for &T {
     fn at_node(&self, node: usize, x: V3, t: f64) -> (V3, V3) {
         (**self).at_node(node, x, t)
     }
+
+    #[inline(always)]
+    fn surface(&self, x: V3, t: f64) -> f64 {
+        (**self).surface(x, t)
+    }
+
+    #[inline(always)]
+    fn surface_bound(&self) -> f64 {
+        (**self).surface_bound()
+    }
 }
 
 /// Kinematics held over a coupling step: evaluated once per node at the step's start (node
-/// positions held) and looked up by node index in every substep.
+/// positions held) and looked up by node index in every substep; the free surface is the sea's
+/// `surface` at each substep's time.
 #[derive(Clone, Copy, Debug)]
-pub struct Held<'a> {
+pub struct Held<'a, S: WaterKinematics = UniformCurrent> {
     pub velocity: &'a [V3],
     pub acceleration: &'a [V3],
+    pub sea: &'a S,
 }
 
-impl WaterKinematics for Held<'_> {
+impl<S: WaterKinematics> WaterKinematics for Held<'_, S> {
     const ACCELERATES: bool = true;
 
     fn at(&self, _x: V3, _t: f64) -> (V3, V3) {
@@ -53,6 +92,16 @@ impl WaterKinematics for Held<'_> {
     #[inline(always)]
     fn at_node(&self, node: usize, _x: V3, _t: f64) -> (V3, V3) {
         (self.velocity[node], self.acceleration[node])
+    }
+
+    #[inline(always)]
+    fn surface(&self, x: V3, t: f64) -> f64 {
+        self.sea.surface(x, t)
+    }
+
+    #[inline(always)]
+    fn surface_bound(&self) -> f64 {
+        self.sea.surface_bound()
     }
 }
 

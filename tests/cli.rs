@@ -426,3 +426,65 @@ fn stiffness_prints_the_6x6_that_matches_moorpy() {
         assert!(rel(a, b) < 0.02, "K{}{}", i + 1, j + 1);
     }
 }
+
+#[test]
+fn networks_show_their_points_in_check_statics_and_run() {
+    // The clump case: `check` lists the points, which line ends meet there and the free point's
+    // stable step; `statics --json` lists every point with its position and its lines' net force
+    // (the clump's balances its own wet weight, (10000 - 1.27 x 1025) x 9.80665 = 85,300.7 N up,
+    // to the relaxation's residual: measured 0.07 N; tolerance 0.25 N); `run` writes its
+    // channels; an unconverged network names what still moves.
+    let (ok, out, err) = vfmoor(&["check", "cases/clump.toml"]);
+    assert!(ok, "{err}");
+    println!("{out}");
+    assert!(
+        out.contains("point \"clump\" (free)") && out.contains("line 1 end B, line 2 end A"),
+        "{out}"
+    );
+    assert!(out.contains("stable step") && out.contains("from point \"anchor\" (fixed) to point \"clump\" (free)"));
+    let (ok, out, err) = vfmoor(&["statics", "cases/clump.toml", "--json"]);
+    assert!(ok, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let clump = v["points"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|p| p["name"] == "clump")
+        .unwrap();
+    assert_eq!(clump["kind"], "free");
+    let fz = clump["force"][2].as_f64().unwrap();
+    let wet = (10000.0 - 1.27 * 1025.0) * 9.80665;
+    println!("clump: lines' net force {fz:.2} N up, its wet weight {wet:.2} N");
+    assert!((fz - wet).abs() < 0.25);
+    let dir = tempfile::tempdir().unwrap();
+    let o = dir.path().join("r");
+    let (ok, _, err) = vfmoor(&[
+        "run",
+        "cases/clump.toml",
+        "--backend",
+        "cpu",
+        "--quiet",
+        "--set",
+        "simulation.duration=1",
+        "--out",
+        o.to_str().unwrap(),
+    ]);
+    assert!(ok, "{err}");
+    let csv = std::fs::read_to_string(o.join("timeseries.csv")).unwrap();
+    let head = csv.lines().next().unwrap();
+    for c in [
+        "FairTen2",
+        "AnchTen1",
+        "PointclumpPz",
+        "PointclumpFz",
+        "PointfairleadFx",
+    ] {
+        assert!(head.split(',').any(|h| h == c), "{c} not in {head}");
+    }
+    let (ok, out, _) = vfmoor(&["statics", "cases/clump.toml", "--set", "statics.max_time=0.5"]);
+    assert!(ok);
+    assert!(
+        out.contains("NOT CONVERGED") && out.contains("was still moving fastest"),
+        "{out}"
+    );
+}

@@ -325,8 +325,11 @@ fn wave_kinematics_match_cpu() {
         let out = vfmoor::gpu::terms::run_term_with_waves(&ctx, prec, "test_kinematics", &p, &seabed(), &cases, &comps)
             .unwrap();
         let (mut cu, mut gu, mut ca, mut ga) = (vec![], vec![], vec![], vec![]);
+        let (mut ce, mut ge) = (vec![], vec![]);
         let (mut trig_worst, mut exp_worst): (f64, f64) = (0.0, 0.0);
         for (c, o) in cases.iter().zip(&out) {
+            ce.push(V3::new(waves.elevation(c[0][0], c[0][1], t), 0.0, 0.0));
+            ge.push(V3::new(o[3][0], 0.0, 0.0));
             let (u, a) = waves.orbital(v3(c[0]), t);
             cu.push(u);
             gu.push(v3(o[0]));
@@ -361,6 +364,16 @@ fn wave_kinematics_match_cpu() {
         // 1.9e-13, f32 8.3e-6 (the 1e-5 stays for f32: 5x would loosen it).
         check("kinematics: velocity", prec, &cu, &gu, tol(prec, 5e-13, 1e-5));
         check("kinematics: acceleration", prec, &ca, &ga, tol(prec, 6e-13, 1e-5));
+        // The surface elevation, the same sum without depth profiles (whose decay the velocity
+        // has, so every component counts here): measured f32 1.04e-5 (the phase k s of points
+        // 900 m out, rounded in f32), f64 in the printout; f32 5x, f64 as the velocity's.
+        check(
+            "kinematics: surface elevation",
+            prec,
+            &ce,
+            &ge,
+            tol(prec, 5e-13, 5.2e-5),
+        );
     }
 }
 
@@ -426,7 +439,7 @@ fn network_terms_match_cpu() {
             };
             let end = if c[1][3] > 0.5 { End::B } else { End::A };
             let (mut f, mut m) = (V3::ZERO, Sym3::default());
-            end_share::<Accel>(&p, &el, end, v3(c[1]), v3(c[2]), v3(c[3]), v3(c[4]), &mut f, &mut m);
+            end_share::<Accel>(&p, &el, end, c[1][2], v3(c[2]), v3(c[3]), v3(c[4]), &mut f, &mut m);
             cf.push(f);
             gf.push(v3(o[0]));
             cm.push(V3::new(m.xx, m.yy, m.zz) + V3::new(m.xy, m.xz, m.yz));
@@ -456,7 +469,7 @@ fn network_terms_match_cpu() {
                 height: c[1][2],
             };
             let a = V3::new(c[2][3], c[3][3], c[4][3]);
-            let (f, m) = vfmoor::physics::point::point_load(&k, v3(c[2]), v3(c[3]), v3(c[4]), a);
+            let (f, m) = vfmoor::physics::point::point_load(&k, c[2][2], v3(c[3]), v3(c[4]), a);
             cp.push(f + V3::new(m, 0.0, 0.0));
             gp.push(v3(o[0]) + V3::new(o[0][3], 0.0, 0.0));
         }

@@ -96,6 +96,80 @@ fn a_surface_buoy_floats_at_the_draught_that_balances_it() {
     assert!((buoy.position[2] - z).abs() < 4e-5, "{} vs {z}", buoy.position[2]);
 }
 
+#[test]
+fn a_surface_buoy_rides_the_waves_at_its_draught() {
+    // The buoy of `a_surface_buoy_floats_at_the_draught_that_balances_it` in a long regular wave
+    // (2 m high, 60 s, ramped over 60 s): the free surface is the wave elevation, so the buoy
+    // heaves with it at its still-water draught. Quasi-static closed form: its centre minus the
+    // elevation stays at z = (1/2 - f) H; the dynamic part is about (w / w_n)^2 = 0.6 % of the
+    // 1 m amplitude (heave natural frequency 1.4 rad/s). Measured on the CPU: within 11.2 mm
+    // over t >= 120 s; tolerance 3.4 cm. The GPU (f64) gives the same buoy over the first 30 s
+    // within 1e-8 m (measured 5.6e-11 m). A sea that ignored the elevation would leave it 1 m out.
+    let (rho, g, h, v, mass) = (1025.0, 9.80665, 4.0, 6.0, 2500.0);
+    let (mc, d) = (50.0, 0.08);
+    let text = format!(
+        "[simulation]\nduration = 240.0\ndt = 0.05\noutput_dt = 0.5\nkinematics = \"coupling\"\n[environment]\ndepth = 200.0\nrho_water = {rho}\ngravity = {g}\n\
+         [waves]\nkind = \"regular\"\nheight = 2.0\nperiod = 60.0\nramp = 60.0\n\
+         [[line_types]]\nname = \"c\"\ndiameter = {d}\nmass_per_length = {mc}\nea = 5.0e8\naxial_damping = -0.8\n\
+         [[points]]\nname = \"buoy\"\nkind = \"free\"\nposition = [0.0, 0.0, -0.8]\nmass = {mass}\nvolume = {v}\nheight = {h}\ncd_area = 1.0\nca = 0.5\n\
+         [[points]]\nname = \"end\"\nkind = \"free\"\nposition = [0.0, 0.0, -40.8]\n\
+         [[lines]]\ntype = \"c\"\nfrom = \"end\"\nto = \"buoy\"\nlength = 40.0\nsegments = 20\n\
+         [statics]\ntolerance = 1e-7\nmax_time = 3000.0\n"
+    );
+    let case = case_text(&text, Path::new("buoy_waves.toml"));
+    let area = std::f64::consts::PI * d * d / 4.0;
+    let f = (mass * g + (mc - rho * area) * g * 40.0) / (rho * g * v);
+    let z0 = (0.5 - f) * h;
+    let series = |case: &Case, backend: vfmoor::backend::BackendChoice| {
+        let dir = tempfile::tempdir().unwrap();
+        let rep = vfmoor::drive::run(
+            case,
+            &vfmoor::drive::RunOptions {
+                backend: Some(backend),
+                ..vfmoor::drive::RunOptions::new(dir.path(), 0.0)
+            },
+        )
+        .unwrap();
+        let text = std::fs::read_to_string(&rep.timeseries).unwrap();
+        let mut lines = text.lines();
+        let head: Vec<&str> = lines.next().unwrap().split(',').collect();
+        let (cz, ce) = (
+            head.iter().position(|h| *h == "PointbuoyPz").unwrap(),
+            head.iter().position(|h| *h == "WaveElev").unwrap(),
+        );
+        lines
+            .map(|l| {
+                let v: Vec<f64> = l.split(',').map(|x| x.parse().unwrap()).collect();
+                (v[0], v[cz], v[ce])
+            })
+            .collect::<Vec<_>>()
+    };
+    let cpu = series(&case, vfmoor::backend::BackendChoice::Cpu);
+    let worst = cpu
+        .iter()
+        .filter(|r| r.0 >= 120.0)
+        .map(|r| (r.1 - r.2 - z0).abs())
+        .fold(0.0, f64::max);
+    let swing = cpu
+        .iter()
+        .filter(|r| r.0 >= 120.0)
+        .map(|r| r.2.abs())
+        .fold(0.0, f64::max);
+    println!("buoy centre minus the elevation within {worst:.4} m of {z0:.4} m over t >= 120 s; elevation up to {swing:.3} m");
+    assert!(swing > 0.95 && worst < 0.034, "{worst}");
+    let Some(ctx) = gpu() else { return };
+    if !ctx.adapter.shader_f64 {
+        return;
+    }
+    // The first 30 s (the device's readback every coupling step is slow on software Vulkan).
+    let mut short = case.clone();
+    short.duration = 30.0;
+    let gpu = series(&short, vfmoor::backend::BackendChoice::Gpu);
+    let d = cpu.iter().zip(&gpu).map(|(a, b)| (a.1 - b.1).abs()).fold(0.0, f64::max);
+    println!("GPU f64 buoy within {d:.2e} m of the CPU's");
+    assert!(d < 1e-8);
+}
+
 /// Two fixed ends 100 m apart joined through a free point of `mass` by two stretched lines,
 /// in vacuum: its case.
 fn two_line_point(mass: f64) -> Case {

@@ -133,6 +133,7 @@ impl<W: WaterKinematics> CpuBackend<W> {
                     let held = Held {
                         velocity: &self.held_u[n0..n0 + p.nodes()],
                         acceleration: &self.held_a[n0..n0 + p.nodes()],
+                        sea: &self.water,
                     };
                     end_forces(p, &self.sys.seabed, &held, line, t, self.h)
                 } else {
@@ -198,6 +199,7 @@ impl<W: WaterKinematics> LineBackend for CpuBackend<W> {
             Held {
                 velocity: &held_u[range.clone()],
                 acceleration: &held_a[range],
+                sea: water,
             }
         };
         let result = if sys.is_network() {

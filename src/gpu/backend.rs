@@ -151,9 +151,10 @@ pub struct GpuBackend {
 }
 
 /// The `Globals` of a coupling step from `t0`, with the kinematics at `t_kin`.
-pub(super) fn global_values(sys: &MooringSystem, current: V3, h: f64, t0: f64, t_kin: f64, epoch: f64) -> GlobalValues {
+pub(super) fn global_values(sys: &MooringSystem, seas: &Seas, h: f64, t0: f64, t_kin: f64, epoch: f64) -> GlobalValues {
     GlobalValues {
-        current,
+        current: seas.current,
+        surface_bound: seas.surface_bound,
         h,
         t0,
         seabed: sys.seabed,
@@ -270,7 +271,7 @@ impl GpuBackend {
             &sys,
             &refs,
             substeps,
-            &global_values(&sys, sea_table.current, h, 0.0, 0.0, 0.0),
+            &global_values(&sys, &sea_table, h, 0.0, 0.0, 0.0),
             &components,
             strips,
         );

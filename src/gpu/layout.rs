@@ -77,6 +77,8 @@ pub struct GlobalValues {
     /// The kinematics' time from the sea's epoch, t_kin - t_epoch [s], and t_kin itself.
     pub wave_dt: f64,
     pub wave_t: f64,
+    /// A bound on the surface elevation of every sea [m] (0 in still water).
+    pub surface_bound: f64,
 }
 
 macro_rules! real_layouts {
@@ -124,7 +126,7 @@ macro_rules! real_layouts {
                 pub seabed_shear_stiffness: $r,
                 pub wave_dt: $r,
                 pub wave_t: $r,
-                pub _pad0: $r,
+                pub surface_bound: $r,
                 pub _pad1: $r,
             }
 
@@ -174,7 +176,7 @@ macro_rules! real_layouts {
                         seabed_shear_stiffness: sb.shear_stiffness as $r,
                         wave_dt: g.wave_dt as $r,
                         wave_t: g.wave_t as $r,
-                        _pad0: 0.0,
+                        surface_bound: g.surface_bound as $r,
                         _pad1: 0.0,
                     }
                 }

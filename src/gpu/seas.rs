@@ -1,19 +1,23 @@
 //! The seas of a batch as the device holds them: per sea a header and its components, with the
 //! phases reduced at an epoch.
 
+use crate::kinematics::WaterKinematics;
 use crate::vec3::V3;
 use crate::waves::Waves;
 
 /// The seas on the device: per sea a header (direction cos, sin, depth, ramp time) and two
 /// records per component, (amplitude x omega, omega, k, phase at t = 0) and the constants of its
-/// depth profile (e^{-2kh}, 1 / (1 - e^{-2kh})), computed here once in f64 rather than by every
-/// node at every step; with the epoch the uploaded phases are reduced to.
+/// depth profile (e^{-2kh}, 1 / (1 - e^{-2kh})) with its amplitude (for the surface), computed
+/// here once in f64 rather than by every node at every step; with the epoch the uploaded phases
+/// are reduced to.
 pub struct Seas {
     pub rows: Vec<[f64; 4]>,
     /// Rows per sea: its header and two per component.
     per_sea: usize,
     pub current: V3,
     pub epoch: f64,
+    /// The largest of the seas' surface bounds (sums of amplitudes) [m].
+    pub surface_bound: f64,
 }
 
 impl Seas {
@@ -23,7 +27,10 @@ impl Seas {
             .flat_map(|w| {
                 std::iter::once([w.direction.0, w.direction.1, w.depth, w.ramp]).chain(
                     w.components.iter().zip(&w.profile).flat_map(|(c, &(e2kh, c_inv, _))| {
-                        [[c.amplitude * c.omega, c.omega, c.k, c.phase], [e2kh, c_inv, 0.0, 0.0]]
+                        [
+                            [c.amplitude * c.omega, c.omega, c.k, c.phase],
+                            [e2kh, c_inv, c.amplitude, 0.0],
+                        ]
                     }),
                 )
             })
@@ -33,6 +40,7 @@ impl Seas {
             per_sea: 1 + 2 * seas[0].components.len(),
             current: seas[0].current,
             epoch: 0.0,
+            surface_bound: seas.iter().map(|w| w.surface_bound()).fold(0.0, f64::max),
         }
     }
 

@@ -175,7 +175,7 @@ impl GpuBackend {
             queue.write_buffer(&self.buffers.shared.components, 0, &self.scratch.components);
         }
         self.scratch.globals.clear();
-        let g = global_values(&self.sys, self.seas.current, c.h, t0, t_kin, self.seas.epoch);
+        let g = global_values(&self.sys, &self.seas, c.h, t0, t_kin, self.seas.epoch);
         layout::push_globals(c.prec, &g, &mut self.scratch.globals);
         queue.write_buffer(&self.buffers.shared.globals, 0, &self.scratch.globals);
     }

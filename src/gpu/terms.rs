@@ -67,6 +67,7 @@ pub fn run_term_with_waves(
             seabed: *seabed,
             wave_dt: 0.0,
             wave_t: 0.0,
+            surface_bound: 0.0,
         },
     );
     let lines = layout::lines_bytes(prec, std::slice::from_ref(line), shaders::MAX_LINES);

@@ -11,7 +11,7 @@
 use super::network::End;
 use super::state::{LineMut, LineRef};
 use super::LineParams;
-use crate::kinematics::WaterKinematics;
+use crate::kinematics::{height_above_surface, WaterKinematics};
 use crate::physics::internal_force::{axial_damping, path_unit};
 use crate::physics::morison::{add_added_mass_share, drag_share, fluid_inertia_share};
 use crate::physics::seabed::{seabed_force, SeabedParams};
@@ -117,8 +117,8 @@ fn wet_share<W: WaterKinematics>(p: &LineParams, el: &Elem, v_rel: V3, a_water: 
     *added = add_added_mass_share(*added, el.e, &p.morison);
 }
 
-/// The wet fractions of a node's shares of its lower and upper elements, at height `z`; 1 for
-/// both when the node is deeper than half an element.
+/// The wet fractions of a node's shares of its lower and upper elements, at height `z` above the
+/// free surface; 1 for both when the node is deeper than half an element.
 #[inline(always)]
 pub fn wet_shares(p: &LineParams, z: f64, lo: V3, hi: V3) -> (f64, f64) {
     if z + 0.5 * p.l0 < 0.0 {
@@ -158,6 +158,7 @@ pub(crate) fn sweep<W: WaterKinematics>(
     let inv_h = 1.0 / h;
     let mass = p.node_mass;
     let area = 2.0 * p.contact_area_share;
+    let below = -water.surface_bound() - 0.5 * p.l0;
     // Velocities are lagged, (x^n - x^{n-1}) / h: the explicit scheme has no x^{n+1} yet.
     let mut v_j = (x[1] - xp[1]) * inv_h;
     let mut lo = element(
@@ -179,12 +180,12 @@ pub(crate) fn sweep<W: WaterKinematics>(
         let v_rel = u - v_j;
         let mut f = hi.e * hi.s - lo.e * lo.s;
         let mut added = Sym3::default();
-        if xj.z + 0.5 * p.l0 < 0.0 {
-            // Deeper than half an element: both shares wholly wet (wet_shares).
+        if xj.z < below {
+            // Deeper than half an element under the lowest surface: both shares wholly wet.
             wet_share::<W>(p, &lo, v_rel, a_w, &mut f, &mut added);
             wet_share::<W>(p, &hi, v_rel, a_w, &mut f, &mut added);
         } else {
-            let (wet_lo, wet_hi) = wet_shares(p, xj.z, lo.e, hi.e);
+            let (wet_lo, wet_hi) = wet_shares(p, xj.z - water.surface(xj, t), lo.e, hi.e);
             hydro_weight_share::<W>(p, &lo, wet_lo, v_rel, a_w, &mut f, &mut added);
             hydro_weight_share::<W>(p, &hi, wet_hi, v_rel, a_w, &mut f, &mut added);
         }
@@ -233,16 +234,17 @@ pub fn step_line<W: WaterKinematics>(
     Ok(())
 }
 
-/// A line end node's share of the loads on the point it is attached to, at its position `x`
-/// and velocity `v`: the end element's axial force on it, and that element's share of weight,
-/// buoyancy, drag, fluid inertia (water `u`, `a_w`) and added mass. Seabed contact is the point's.
+/// A line end node's share of the loads on the point it is attached to, at height `z` above the
+/// free surface ([`crate::kinematics::height_above_surface`]) and velocity `v`: the end
+/// element's axial force on it, and that element's share of weight, buoyancy, drag, fluid
+/// inertia (water `u`, `a_w`) and added mass. Seabed contact is the point's.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 pub fn end_share<W: WaterKinematics>(
     p: &LineParams,
     el: &Elem,
     end: End,
-    x: V3,
+    z: f64,
     v: V3,
     u: V3,
     a_w: V3,
@@ -255,11 +257,7 @@ pub fn end_share<W: WaterKinematics>(
         End::B => (-(el.e * el.s), -0.5 * p.l0 * el.e.z),
     };
     *force += pull;
-    let wet = if x.z + 0.5 * p.l0 < 0.0 {
-        1.0
-    } else {
-        wet_fraction(x.z, dz)
-    };
+    let wet = if z + 0.5 * p.l0 < 0.0 { 1.0 } else { wet_fraction(z, dz) };
     hydro_weight_share::<W>(p, el, wet, u - v, a_w, force, added);
 }
 
@@ -302,7 +300,8 @@ pub fn end_forces<W: WaterKinematics>(
     let (u, a_w) = water.at_node(n, x[n], t);
     let mut f = V3::ZERO;
     let mut added = Sym3::default();
-    end_share::<W>(p, &top, End::B, x[n], v(n), u, a_w, &mut f, &mut added);
+    let z = height_above_surface(water, x[n], t, 0.5 * p.l0);
+    end_share::<W>(p, &top, End::B, z, v(n), u, a_w, &mut f, &mut added);
     // The anchor of a copy: evaluating must not advance the friction state.
     f += seabed_force(
         x[n],
@@ -317,7 +316,8 @@ pub fn end_forces<W: WaterKinematics>(
     let bot = element(p, x[0], x[1], v(0), v(1), &mut s_bot, &mut l_bot);
     let (u, a_w) = water.at_node(0, x[0], t);
     let mut fa = V3::ZERO;
-    end_share::<W>(p, &bot, End::A, x[0], v(0), u, a_w, &mut fa, &mut added);
+    let z = height_above_surface(water, x[0], t, 0.5 * p.l0);
+    end_share::<W>(p, &bot, End::A, z, v(0), u, a_w, &mut fa, &mut added);
     fa += seabed_force(
         x[0],
         v(0),

@@ -12,7 +12,7 @@ use super::kernel::{end_share, fairlead_path, sweep, Elem, NonFinite, StepSpan};
 use super::network::{end_node, End, PointParams};
 pub use super::state::NetMut;
 use super::MooringSystem;
-use crate::kinematics::WaterKinematics;
+use crate::kinematics::{height_above_surface, WaterKinematics};
 use crate::physics::point::point_load;
 use crate::physics::seabed::seabed_force;
 use crate::physics::update::central_difference;
@@ -44,8 +44,15 @@ pub fn point_sums<W: WaterKinematics, F: Fn(usize) -> W>(
         End::A => 0,
         End::B => sys.lines[l0].segments,
     };
-    let (u, a_w) = water(l0).at_node(j0, x, t);
-    let (force, iso) = point_load(&pt.own, x, v, u, a_w);
+    let w = water(l0);
+    let (u, a_w) = w.at_node(j0, x, t);
+    // The point and its lines' end shares: the highest reach of either above it.
+    let reach = pt
+        .attached
+        .iter()
+        .fold(0.5 * pt.own.height, |r, &(li, _)| r.max(0.5 * sys.lines[li].l0));
+    let z = height_above_surface(&w, x, t, reach);
+    let (force, iso) = point_load(&pt.own, z, v, u, a_w);
     let mut s = PointSums {
         force,
         mass: pt.own.mass,
@@ -58,7 +65,7 @@ pub fn point_sums<W: WaterKinematics, F: Fn(usize) -> W>(
             End::A => ends[li].0,
             End::B => ends[li].1,
         };
-        end_share::<W>(p, &el, end, x, v, u, a_w, &mut s.force, &mut s.added);
+        end_share::<W>(p, &el, end, z, v, u, a_w, &mut s.force, &mut s.added);
         s.mass += 0.5 * p.node_mass;
         s.area += p.contact_area_share;
     }

@@ -59,11 +59,12 @@ pub fn point_wet_fraction(z: f64, height: f64) -> f64 {
     }
 }
 
-/// The point's own load [N] at height `x.z` moving at `v` in water of velocity `u` and
-/// acceleration `a_w`, and its added mass [kg] (isotropic), both scaled by the wet fraction.
+/// The point's own load [N] at height `z` above the free surface moving at `v` in water of
+/// velocity `u` and acceleration `a_w`, and its added mass [kg] (isotropic), both scaled by the
+/// wet fraction.
 #[inline(always)]
-pub fn point_load(c: &PointConst, x: V3, v: V3, u: V3, a_w: V3) -> (V3, f64) {
-    let f = point_wet_fraction(x.z, c.height);
+pub fn point_load(c: &PointConst, z: f64, v: V3, u: V3, a_w: V3) -> (V3, f64) {
+    let f = point_wet_fraction(z, c.height);
     let v_rel = u - v;
     let mut force = v_rel * (f * c.drag * v_rel.norm()) + a_w * (f * (c.displaced + c.added));
     force.z += f * c.buoyancy - c.weight;
@@ -81,11 +82,11 @@ mod tests {
         // centred 0.5 m above the surface is a quarter under. Closed forms, round-off only.
         let c = PointConst::new(2000.0, 8.0, 4.0, 0.5, 0.0, 0.0, 1025.0, 9.80665);
         let v = V3::new(-1.0, 0.0, 0.0);
-        let (f, a) = point_load(&c, V3::new(0.0, 0.0, -10.0), v, V3::ZERO, V3::ZERO);
+        let (f, a) = point_load(&c, -10.0, v, V3::ZERO, V3::ZERO);
         assert!((f.z - (1025.0 * 8.0 - 2000.0) * 9.80665).abs() < 1e-9);
         assert!((f.x - 0.5 * 1025.0 * 4.0).abs() < 1e-9);
         assert!((a - 0.5 * 1025.0 * 8.0).abs() < 1e-9);
-        let (f, a) = point_load(&c, V3::new(0.0, 0.0, 1.0), v, V3::ZERO, V3::new(1.0, 0.0, 0.0));
+        let (f, a) = point_load(&c, 1.0, v, V3::ZERO, V3::new(1.0, 0.0, 0.0));
         assert_eq!((f, a), (V3::new(0.0, 0.0, -2000.0 * 9.80665), 0.0));
         assert!((point_wet_fraction(0.5, 2.0) - 0.25).abs() < 1e-15);
     }

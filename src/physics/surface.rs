@@ -1,13 +1,15 @@
 //! The free surface: which part of a node's share of an element is in the water. CPU twin of
 //! `wet_fraction` in `shaders/surface.wgsl`.
 //!
-//! The surface is the still water level z = 0. A node's share of an element is the half element
+//! Heights are taken from the free surface (the still water level in still water, the wave
+//! elevation at the node's horizontal position in waves). A node's share of an element is the half element
 //! next to it, the straight piece from the node at height `z` to `z + dz`, `dz = +-l0 e_z / 2`
 //! (unstretched length, so that the share needs only the node and the element's direction). The
 //! part of that piece below z = 0 carries buoyancy, drag, added mass and fluid inertia; the part
 //! above carries its weight in air only.
 
-/// Fraction [0, 1] of the straight piece from height `z` to `z + dz` [m] below z = 0.
+/// Fraction [0, 1] of the straight piece from height `z` to `z + dz` [m] (above the surface)
+/// below the surface.
 #[inline(always)]
 pub fn wet_fraction(z: f64, dz: f64) -> f64 {
     let (lo, hi) = if dz < 0.0 { (z + dz, z) } else { (z, z + dz) };

@@ -237,6 +237,15 @@ impl WaterKinematics for Waves {
         let (u, a) = self.orbital(x, t);
         (u + self.current, a)
     }
+
+    fn surface(&self, x: V3, t: f64) -> f64 {
+        self.elevation(x.x, x.y, t)
+    }
+
+    /// The sum of the amplitudes (the ramp only lowers it).
+    fn surface_bound(&self) -> f64 {
+        self.components.iter().map(|c| c.amplitude.abs()).sum()
+    }
 }
 
 #[cfg(test)]
