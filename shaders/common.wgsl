@@ -39,7 +39,8 @@ struct LineInfo {
     node_offset: u32,
     elem_offset: u32,
     segments: u32,
-    // bit 0: end A at a free point, bit 1: end B at a free point (the points pass steps them)
+    // bit 0: end A at a free point, bit 1: end B at a free point (the points pass steps them),
+    // bit 2: end A at a named point (end_forces gives its node load, not its element's force)
     flags: u32,
 }
 

@@ -84,6 +84,13 @@ fn height_above(g: Globals, gn: u32, pos: vec3<real>, reach: real, t: real) -> r
     return pos.z - surface_at(pos, counts.wave_count, sea_base(gn), tw);
 }
 
+// Whether the stepping kernels evaluate the free surface at the nodes: the pipelines of a batch
+// whose nodes may reach it. Without (the default pipelines), a node that comes within
+// SURFACE_GUARD of where the surface would matter raises flags[3], and the backend moves to the
+// pipelines with it (src/gpu/backend.rs) before the node gets there. The results are the same
+// either way for every node deeper than that.
+override SURFACE: bool = true;
+
 // A node's step: the increment x^{n+1} - x^n and its friction anchor (from its reference) after it.
 struct NodeStep {
     incr: vec3<real>,
@@ -99,10 +106,26 @@ fn node_increment(p: LineReal, g: Globals, gn: u32, node_ref: vec4<real>, disp: 
     let pos = vec3<real>(node_ref.x + disp.x, node_ref.y + disp.y, gap + g.seabed_z);
     let w = node_water(g, gn, pos);
     let v_rel = w.velocity - v;
-    let wet = wet_shares(p.l0, height_above(g, gn, pos, 0.5 * p.l0, t), lo.xyz, hi.xyz);
     var load = NodeLoad(hi.xyz * hi.w - lo.xyz * lo.w, sym3_zero());
-    load = element_share(p, lo.xyz, wet.x, v_rel, w.acceleration, load);
-    load = element_share(p, hi.xyz, wet.y, v_rel, w.acceleration, load);
+    if (!SURFACE && pos.z + 0.5 * p.l0 + SURFACE_GUARD >= -g.surface_bound) {
+        atomicMax(&flags[3], 1u);
+    }
+    if (!SURFACE || pos.z + 0.5 * p.l0 < -g.surface_bound) {
+        // Deeper than half an element under the lowest surface: both shares wholly wet, as
+        // wet_share in src/line/kernel.rs.
+        let c = morison_share(p);
+        var f = load.force + drag_share(v_rel, lo.xyz, c);
+        f = f + fluid_inertia_share(w.acceleration, lo.xyz, c);
+        f.z = f.z - 0.5 * p.wet_weight * p.l0;
+        f = f + drag_share(v_rel, hi.xyz, c);
+        f = f + fluid_inertia_share(w.acceleration, hi.xyz, c);
+        f.z = f.z - 0.5 * p.wet_weight * p.l0;
+        load = NodeLoad(f, add_added_mass_share(add_added_mass_share(sym3_zero(), lo.xyz, c), hi.xyz, c));
+    } else {
+        let wet = wet_shares(p.l0, height_above(g, gn, pos, 0.5 * p.l0, t), lo.xyz, hi.xyz);
+        load = element_share(p, lo.xyz, wet.x, v_rel, w.acceleration, load);
+        load = element_share(p, hi.xyz, wet.y, v_rel, w.acceleration, load);
+    }
     let sb = seabed_force(gap, v, disp.xy - anchor, 2.0 * p.contact_area_share, p.shear_damping, seabed_params(g));
     let f = load.force + sb.force;
     return NodeStep(central_difference_increment(incr, f, p.node_mass, load.added, p.xi, h), disp.xy - sb.ext);
@@ -370,19 +393,22 @@ fn end_forces(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgr
     let w = node_water(g, nb + n, pos);
     let fb = end_share(p, top, true, height_above(g, nb + n, pos, 0.5 * p.l0, g.wave_t), vn, w.velocity, w.acceleration, NodeLoad(vec3<real>(0.0, 0.0, 0.0), sym3_zero()));
     let f = fb.force + seabed_force(gap, vn, dn.xy - vec2<real>(dn4.w, in4.w), p.contact_area_share, p.shear_damping, seabed_params(g)).force;
-    // Bottom element, and end A's node load as end B's.
+    // Bottom element, and end A's node load as end B's where a named point needs it.
     let d04 = nodes[2u * nb];
     let i04 = nodes[2u * nb + 1u];
     let v0 = i04.xyz * inv_h;
     let d_bot = refs[er].xyz + nodes[2u * (nb + 1u)].xyz - d04.xyz;
     var st_bot = elems[2u * eb].xy;
     let bot = element_force(p, d_bot, v0, nodes[2u * (nb + 1u) + 1u].xyz * inv_h, &st_bot);
-    let ref0 = refs[info.node_offset];
-    let gap0 = ref0.z + d04.z;
-    let pos0 = vec3<real>(ref0.x + d04.x, ref0.y + d04.y, gap0 + g.seabed_z);
-    let w0 = node_water(g, nb, pos0);
-    let fa = end_share(p, bot, false, height_above(g, nb, pos0, 0.5 * p.l0, g.wave_t), v0, w0.velocity, w0.acceleration, NodeLoad(vec3<real>(0.0, 0.0, 0.0), sym3_zero()));
-    let f0 = fa.force + seabed_force(gap0, v0, d04.xy - vec2<real>(d04.w, i04.w), p.contact_area_share, p.shear_damping, seabed_params(g)).force;
+    var f0 = bot.xyz * bot.w;
+    if ((info.flags & 4u) != 0u) {
+        let ref0 = refs[info.node_offset];
+        let gap0 = ref0.z + d04.z;
+        let pos0 = vec3<real>(ref0.x + d04.x, ref0.y + d04.y, gap0 + g.seabed_z);
+        let w0 = node_water(g, nb, pos0);
+        let fa = end_share(p, bot, false, height_above(g, nb, pos0, 0.5 * p.l0, g.wave_t), v0, w0.velocity, w0.acceleration, NodeLoad(vec3<real>(0.0, 0.0, 0.0), sym3_zero()));
+        f0 = fa.force + seabed_force(gap0, v0, d04.xy - vec2<real>(d04.w, i04.w), p.contact_area_share, p.shear_damping, seabed_params(g)).force;
+    }
     let o = counts.out_stride * inst;
     out[o] = vec4<real>(f, abs(bot.w));
     out[o + 1u] = vec4<real>(f0, top_tension);

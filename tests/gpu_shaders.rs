@@ -9,9 +9,20 @@ fn validate(label: &str, src: &str) {
     let info = v
         .validate(&module)
         .unwrap_or_else(|e| panic!("{label}: {}", e.emit_to_string(src)));
-    let spv = naga::back::spv::write_vec(&module, &info, &naga::back::spv::Options::default(), None)
-        .unwrap_or_else(|e| panic!("{label}: SPIR-V: {e}"));
-    assert!(spv.len() > 100);
+    // The stepping module's pipelines are made with its SURFACE override both ways.
+    let values = if module.overrides.is_empty() {
+        vec![None]
+    } else {
+        vec![Some(0.0), Some(1.0)]
+    };
+    for v in values {
+        let constants = naga::back::PipelineConstants::from_iter(v.map(|v| ("SURFACE".to_string(), v)));
+        let (module, info) = naga::back::pipeline_constants::process_overrides(&module, &info, None, &constants)
+            .unwrap_or_else(|e| panic!("{label}: overrides: {e}"));
+        let spv = naga::back::spv::write_vec(&module, &info, &naga::back::spv::Options::default(), None)
+            .unwrap_or_else(|e| panic!("{label}: SPIR-V: {e}"));
+        assert!(spv.len() > 100);
+    }
 }
 
 #[test]

@@ -170,6 +170,58 @@ fn a_surface_buoy_rides_the_waves_at_its_draught() {
     assert!(d < 1e-8);
 }
 
+#[test]
+fn a_line_heaved_through_the_surface_runs_the_same_on_the_gpu() {
+    // The hanging chain of `a_line_hanging_from_above_the_surface_carries_its_dry_part_in_air`
+    // with its fairlead starting 20 m deep and heaved 25 m up and down (20 s period): its top
+    // crosses the surface. The GPU starts on the kernels without the surface (no node is near
+    // it) and moves to those with it when a node comes within 5 m of where it matters, before
+    // it gets there: its fairlead tension stays the CPU's, which evaluates the surface at every
+    // node always. Measured (f64): 6.7e-4 N, 1.2e-8 of the static tension (the round-off of
+    // two sequences of operations, grown by 12 s of a violent stroke: the shipped networks'
+    // gentler 20 s stay within 4.7e-10); tolerance 3.7e-8.
+    let Some(ctx) = gpu() else { return };
+    if !ctx.adapter.shader_f64 {
+        return;
+    }
+    let text = "[simulation]\nduration = 12.0\ndt = 0.02\n[environment]\ndepth = 200.0\n\
+         [[line_types]]\nname = \"c\"\ndiameter = 0.1\nmass_per_length = 100.0\nea = 2.0e9\naxial_damping = -0.8\n\
+         [[points]]\nname = \"end\"\nkind = \"free\"\nposition = [0.0, 0.0, -80.0]\n\
+         [[lines]]\ntype = \"c\"\nfrom = \"end\"\nfairlead = [0.0, 0.0, -20.0]\nlength = 60.0\nsegments = 30\n\
+         [motion]\nkind = \"sinusoid\"\nheave = { amplitude = 25.0, period = 20.0 }\n\
+         [statics]\ntolerance = 1e-7\nmax_time = 3000.0\n";
+    let case = case_text(text, Path::new("heaved.toml"));
+    let st = initial_statics(&case).unwrap();
+    let one = |_: usize| 1.0;
+    let cpu = series(
+        &case,
+        factory::cpu_backend(&case, &st, 1, Water::of(&case)).unwrap().as_mut(),
+        12.0,
+        &one,
+    );
+    let opts = GpuOptions {
+        precision: Precision::F64,
+        ..Default::default()
+    };
+    let mut g = factory::gpu_backend(&case, &st, 1, Water::of(&case), ctx.clone(), opts).unwrap();
+    assert!(!g.surface_pipelines(), "starts without the surface");
+    let gpu = series(&case, &mut g, 12.0, &one);
+    assert!(g.surface_pipelines(), "moved to the surface kernels");
+    let t0 = st.lines[0].fairlead_tension;
+    let worst = cpu
+        .iter()
+        .zip(&gpu)
+        .map(|(a, b)| (a[0] - b[0]).abs())
+        .fold(0.0, f64::max);
+    // At t = 5 s the fairlead is 5 m above the surface: the line's dry 5 m weigh in air.
+    let top = cpu[49][0];
+    println!(
+        "GPU within {worst:.3e} N = {:.2e} of the static {t0:.0} N; FairTen at the top {top:.0} N",
+        worst / t0
+    );
+    assert!(worst < 3.7e-8 * t0);
+}
+
 /// Two fixed ends 100 m apart joined through a free point of `mass` by two stretched lines,
 /// in vacuum: its case.
 fn two_line_point(mass: f64) -> Case {

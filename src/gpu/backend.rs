@@ -102,6 +102,19 @@ pub(super) struct Config {
     /// Strips per realization summed on the device (0 without waves: the host's sum in still
     /// water is cheap).
     pub strips: usize,
+    /// Whether the stepping kernels evaluate the free surface at the nodes (the `SURFACE`
+    /// pipelines): from the start where a node may reach it, else once a node comes near.
+    pub surface: bool,
+}
+
+/// Whether a node of `sys` at `refs` (at rest) is within reach of the surface of seas bounded by
+/// `bound` [m]: half its element and [`shaders::SURFACE_GUARD`].
+fn near_surface(sys: &MooringSystem, refs: &[V3], bound: f64) -> bool {
+    sys.lines.iter().enumerate().any(|(l, p)| {
+        refs[sys.node_offset[l]..sys.node_offset[l + 1]]
+            .iter()
+            .any(|x| x.z + 0.5 * p.l0 + shaders::SURFACE_GUARD >= -bound)
+    })
 }
 
 /// Host-side buffers reused every step, so that a step allocates nothing.
@@ -360,6 +373,7 @@ impl GpuBackend {
                 profile: opts.profile,
                 waves_on,
                 strips: strips.len(),
+                surface: false,
             },
             buffers: Buffers { shared, chunks, groups },
             bytes_each,
@@ -375,6 +389,9 @@ impl GpuBackend {
             refs,
             timings: GpuTimings::default(),
         };
+        if near_surface(&b.sys, &b.refs, b.seas.surface_bound) {
+            b.use_surface()?;
+        }
         // End forces of the initial state (fairleads where they are).
         let fair: Vec<V3> = (0..realizations * n_lines)
             .map(|i| state.x[(i / n_lines) * npr + b.sys.node_offset[i % n_lines] + b.sys.lines[i % n_lines].segments])

@@ -99,7 +99,9 @@ impl Shared {
                 node_offset: sys.node_offset[i] as u32,
                 elem_offset: sys.elem_offset[i] as u32,
                 segments: p.segments as u32,
-                flags: p.ends[0].is_free() as u32 | (p.ends[1].is_free() as u32) << 1,
+                flags: p.ends[0].is_free() as u32
+                    | (p.ends[1].is_free() as u32) << 1
+                    | (p.ends[0].point.is_some() as u32) << 2,
             };
         }
         let infos = init(dev, "infos", bytemuck::cast_slice(&infos), UNIFORM);

@@ -15,7 +15,8 @@ pub struct LineInfo {
     pub node_offset: u32,
     pub elem_offset: u32,
     pub segments: u32,
-    /// Bit 0: end A at a free point; bit 1: end B at a free point.
+    /// Bit 0: end A at a free point; bit 1: end B at a free point; bit 2: end A at a named point
+    /// (its node load is an output).
     pub flags: u32,
 }
 

@@ -15,6 +15,11 @@ pub struct Pipelines {
     /// One substep of every element, then of every node.
     pub elements: wgpu::ComputePipeline,
     pub nodes: wgpu::ComputePipeline,
+    /// `step_wg` and `nodes` with the free surface evaluated at the nodes (the `SURFACE`
+    /// override), compiled the first time a batch needs them ([`Pipelines::with_surface`]).
+    surface: std::sync::OnceLock<[wgpu::ComputePipeline; 2]>,
+    module: wgpu::ShaderModule,
+    pipeline_layout: wgpu::PipelineLayout,
     /// One substep of every free point of a network (after the nodes).
     pub points: wgpu::ComputePipeline,
     /// Each line's end forces.
@@ -84,16 +89,7 @@ impl Pipelines {
             immediate_size: 0,
         });
         let scope = dev.push_error_scope(wgpu::ErrorFilter::Validation);
-        let pipeline = |entry: &str| {
-            dev.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-                label: Some(entry),
-                layout: Some(&pl),
-                module: &module,
-                entry_point: Some(entry),
-                compilation_options: Default::default(),
-                cache: None,
-            })
-        };
+        let pipeline = |entry: &str| compute(dev, &pl, &module, entry, false);
         let p = Pipelines {
             precision,
             step_wg: pipeline("step_wg"),
@@ -104,6 +100,9 @@ impl Pipelines {
             kinematics: pipeline("kinematics_pass"),
             strips: pipeline("strips_pass"),
             layout,
+            surface: std::sync::OnceLock::new(),
+            module,
+            pipeline_layout: pl,
         };
         if let Some(e) = pollster::block_on(scope.pop()) {
             return Err(Error::Gpu {
@@ -113,4 +112,47 @@ impl Pipelines {
         }
         Ok(p)
     }
+
+    /// `step_wg` and `nodes_pass` with the free surface evaluated at the nodes, compiled now if
+    /// they were not.
+    pub fn with_surface(&self, dev: &wgpu::Device) -> Result<&[wgpu::ComputePipeline; 2], Error> {
+        if let Some(p) = self.surface.get() {
+            return Ok(p);
+        }
+        let scope = dev.push_error_scope(wgpu::ErrorFilter::Validation);
+        let (pl, m) = (&self.pipeline_layout, &self.module);
+        let made = [
+            compute(dev, pl, m, "step_wg", true),
+            compute(dev, pl, m, "nodes_pass", true),
+        ];
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(Error::Gpu {
+                problem: format!("pipeline creation failed: {e}"),
+                fix: "report this as a bug".into(),
+            });
+        }
+        Ok(self.surface.get_or_init(|| made))
+    }
+}
+
+/// The pipeline of `entry`, with the free surface at the nodes or not (the `SURFACE` override).
+fn compute(
+    dev: &wgpu::Device,
+    layout: &wgpu::PipelineLayout,
+    module: &wgpu::ShaderModule,
+    entry: &str,
+    surface: bool,
+) -> wgpu::ComputePipeline {
+    let constants = [("SURFACE", if surface { 1.0 } else { 0.0 })];
+    dev.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+        label: Some(entry),
+        layout: Some(layout),
+        module,
+        entry_point: Some(entry),
+        compilation_options: wgpu::PipelineCompilationOptions {
+            constants: &constants,
+            ..Default::default()
+        },
+        cache: None,
+    })
 }

@@ -38,6 +38,18 @@ fn map_read(ctx: &super::GpuContext, slice: &wgpu::BufferSlice<'_>) -> Result<()
 }
 
 impl GpuBackend {
+    /// Moves the batch to the stepping pipelines that evaluate the free surface at the nodes.
+    pub(super) fn use_surface(&mut self) -> Result<(), Error> {
+        self.pipes.with_surface(&self.ctx.device)?;
+        self.config.surface = true;
+        Ok(())
+    }
+
+    /// Whether the batch steps on the pipelines that evaluate the free surface at the nodes.
+    pub fn surface_pipelines(&self) -> bool {
+        self.config.surface
+    }
+
     /// One coupling step of every group (`stepping = false`: only the end forces of the current
     /// state): all submitted, then all completed.
     pub(super) fn run(&mut self, t0: f64, fair_from: &[V3], fair_to: &[V3], stepping: bool) -> Result<(), Error> {
@@ -226,6 +238,16 @@ impl GpuBackend {
     /// Records group `g`'s stepping (when `stepping`), kinematics, strip sums and end forces.
     fn encode(&self, g: usize, enc: &mut wgpu::CommandEncoder, stepping: bool) {
         let (p, c) = (&self.pipes, self.config);
+        // The surface pipelines, compiled when the batch moved to them (`use_surface`).
+        let surface = if c.surface {
+            p.with_surface(&self.ctx.device).ok()
+        } else {
+            None
+        };
+        let (step_wg, nodes) = match surface {
+            Some([s, n]) => (s, n),
+            None => (&p.step_wg, &p.nodes),
+        };
         let mut pass = enc.begin_compute_pass(&wgpu::ComputePassDescriptor {
             label: Some("vfmoor step"),
             timestamp_writes: None,
@@ -234,7 +256,7 @@ impl GpuBackend {
             if stepping {
                 match c.kernel {
                     Kernel::Workgroup => {
-                        pass.set_pipeline(&p.step_wg);
+                        pass.set_pipeline(step_wg);
                         pass.set_bind_group(0, &ch.bind_group, &[0]);
                         let (x, y) = dims(ch.line_instances);
                         pass.dispatch_workgroups(x, y, 1);
@@ -248,7 +270,7 @@ impl GpuBackend {
                             pass.set_bind_group(0, &ch.bind_group, &[m * self.buffers.shared.substep_stride]);
                             pass.set_pipeline(&p.elements);
                             pass.dispatch_workgroups(ex, ey, 1);
-                            pass.set_pipeline(&p.nodes);
+                            pass.set_pipeline(nodes);
                             pass.dispatch_workgroups(nx, ny, 1);
                             if free > 0 {
                                 pass.set_pipeline(&p.points);
@@ -286,6 +308,7 @@ impl GpuBackend {
         let group = &b.groups[g];
         let slice = group.readback.slice(..group.size);
         let mut failure = None;
+        let mut near_surface = false;
         {
             let view = slice.get_mapped_range().map_err(|e| lost("readback range", e))?;
             for ch in &b.chunks[group.chunks.clone()] {
@@ -326,6 +349,9 @@ impl GpuBackend {
                     let at = o + size + 4 * k;
                     u32::from_ne_bytes([view[at], view[at + 1], view[at + 2], view[at + 3]])
                 };
+                if word(3) != 0 {
+                    near_surface = true;
+                }
                 if word(0) != FLAGS_INIT[0] && failure.is_none() {
                     // One key per event: the earliest substep, its lowest node.
                     let key = word(1) as usize;
@@ -343,6 +369,10 @@ impl GpuBackend {
             }
         }
         group.readback.unmap();
+        if near_surface && !self.config.surface {
+            // A node came near the surface: from the next step on, the kernels evaluate it.
+            self.use_surface()?;
+        }
         Ok(failure)
     }
 

@@ -272,7 +272,8 @@ pub struct EndForces {
     /// Axial force of the bottom element (tension plus axial damping) [N]: AnchTen.
     pub anchor_tension: f64,
     /// Net non-inertial force on the node at end A [N], global, as `fairlead` at end B: the
-    /// line's pull on its anchor or point.
+    /// line's pull on the point it starts at, where end A is a named point; else the bottom
+    /// element's force alone (tension plus damping along it).
     pub anchor: V3,
     /// Tension of the top element alone [N].
     pub top_tension: f64,
@@ -314,19 +315,23 @@ pub fn end_forces<W: WaterKinematics>(
     .0;
     let (mut s_bot, mut l_bot) = (line.sigma[0], line.length[0]);
     let bot = element(p, x[0], x[1], v(0), v(1), &mut s_bot, &mut l_bot);
-    let (u, a_w) = water.at_node(0, x[0], t);
-    let mut fa = V3::ZERO;
-    let z = height_above_surface(water, x[0], t, 0.5 * p.l0);
-    end_share::<W>(p, &bot, End::A, z, v(0), u, a_w, &mut fa, &mut added);
-    fa += seabed_force(
-        x[0],
-        v(0),
-        line.anchor[0],
-        p.contact_area_share,
-        p.shear_damping,
-        seabed,
-    )
-    .0;
+    // End A's node load where a named point's channels need it; else its element's force.
+    let mut fa = bot.e * bot.s;
+    if p.ends[0].point.is_some() {
+        let (u, a_w) = water.at_node(0, x[0], t);
+        fa = V3::ZERO;
+        let z = height_above_surface(water, x[0], t, 0.5 * p.l0);
+        end_share::<W>(p, &bot, End::A, z, v(0), u, a_w, &mut fa, &mut added);
+        fa += seabed_force(
+            x[0],
+            v(0),
+            line.anchor[0],
+            p.contact_area_share,
+            p.shear_damping,
+            seabed,
+        )
+        .0;
+    }
     EndForces {
         fairlead: f,
         anchor_tension: bot.s.abs(),
