@@ -55,13 +55,7 @@ fn series(c: &Case) -> (Vec<String>, Vec<Vec<f64>>) {
         ..RunOptions::new(dir.path(), 0.0)
     };
     let rep = run(c, &opts).unwrap();
-    let text = std::fs::read_to_string(&rep.timeseries).unwrap();
-    let mut lines = text.lines().filter(|l| !l.starts_with('#'));
-    let header = lines.next().unwrap().split(',').map(str::to_string).collect();
-    let rows = lines
-        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
-        .collect();
-    (header, rows)
+    read_csv(&rep.timeseries)
 }
 
 /// The largest relative difference of two runs, value by value (relative to max(|b|, 1)).

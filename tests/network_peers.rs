@@ -16,16 +16,6 @@ use serde_json::Value;
 use vfmoor::backend::BackendChoice;
 use vfmoor::drive::{initial_statics, run, RunOptions};
 
-fn read_csv(path: &std::path::Path) -> (Vec<String>, Vec<Vec<f64>>) {
-    let text = std::fs::read_to_string(path).unwrap();
-    let mut lines = text.lines().filter(|l| !l.starts_with('#'));
-    let header = lines.next().unwrap().split(',').map(str::to_string).collect();
-    let rows = lines
-        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
-        .collect();
-    (header, rows)
-}
-
 #[test]
 fn network_statics_match_moorpy() {
     // Every fairlead tension and every free point's position (joints included), matched to

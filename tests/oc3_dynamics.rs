@@ -15,16 +15,6 @@ use common::*;
 use vfmoor::backend::BackendChoice;
 use vfmoor::drive::{run, RunOptions};
 
-fn read_csv(path: &std::path::Path) -> (Vec<String>, Vec<Vec<f64>>) {
-    let text = std::fs::read_to_string(path).unwrap();
-    let mut lines = text.lines().filter(|l| !l.starts_with('#'));
-    let header = lines.next().unwrap().split(',').map(str::to_string).collect();
-    let rows = lines
-        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
-        .collect();
-    (header, rows)
-}
-
 #[test]
 fn case_b_matches_moordyn() {
     let case = case("oc3_mooring.toml", &[]);
