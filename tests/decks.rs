@@ -208,15 +208,42 @@ fn refusal(name: &str) -> String {
 }
 
 #[test]
-fn decks_with_free_points_or_bodies_are_refused_at_their_line() {
-    for (name, line) in [("rtest_md_case2.dat", 12), ("moordyn_tripod.txt", 29)] {
-        let m = refusal(name);
-        assert!(m.contains(name) && m.contains(&format!("line {line}:")), "{m}");
-        assert!(
-            m.contains("free") && m.contains("mooring network") && m.contains("fix:"),
-            "{m}"
-        );
-    }
+fn a_deck_with_a_free_point_runs_as_a_network_and_bodies_are_refused() {
+    // OpenFAST's md_case2: a chain from an anchor to a free (massless) connection point, then a
+    // rope to a fixed point at the surface. It loads as a network: every deck point a
+    // [[points]] entry named by its ID, the lines from/to them; the free point settles where its
+    // two lines balance (a massless point: the lines' net force on it vanishes to the
+    // relaxation's residual, measured 3.4 N of the 1.3 MN tensions; tolerance 10 N) and the run
+    // goes. The tripod's free points come with bending stiffness (EI), refused at its line;
+    // MoorPy's sample has a body, refused at its BODIES section.
+    let case = Case::load(&deck("rtest_md_case2.dat"), &[]).unwrap();
+    let sys = &case.system;
+    assert_eq!(sys.points.len(), 3);
+    assert_eq!(sys.free.len(), 1);
+    let st = vfmoor::drive::initial_statics(&case).unwrap();
+    let free = st.points.iter().find(|p| p.name == "2").unwrap();
+    let f = free.force;
+    let net = (f[0] * f[0] + f[1] * f[1] + f[2] * f[2]).sqrt();
+    println!(
+        "md_case2: point 2 at {:.3?} m, its lines' net force {net:.2} N; FairTen2 {:.1} kN",
+        free.position,
+        st.lines[1].fairlead_tension / 1e3
+    );
+    assert!(net < 10.0, "{net}");
+    let dir = tempfile::tempdir().unwrap();
+    let opts = RunOptions {
+        backend: Some(BackendChoice::Cpu),
+        ..RunOptions::new(dir.path(), 0.0)
+    };
+    let rep = run(
+        &Case::load(&deck("rtest_md_case2.dat"), &["simulation.duration=2".to_string()]).unwrap(),
+        &opts,
+    )
+    .unwrap();
+    let (head, _) = read_csv(&rep.timeseries);
+    assert!(head.iter().any(|h| h == "Point2Px"), "{head:?}");
+    let m = refusal("moordyn_tripod.txt");
+    assert!(m.contains("line 8:") && m.contains("EI") && m.contains("fix:"), "{m}");
     let m = refusal("moorpy_sample.txt");
     assert!(
         m.contains("line 13:") && m.contains("BODIES") && m.contains("fix:"),

@@ -5,11 +5,13 @@
 //! - [`tables`]: the line types, points and lines, column by column in v1's or v2's order;
 //! - [`options`]: the OPTIONS, used, noted or refused; [`outputs`]: the OUTPUTS list as a note;
 //! - [`translate`]: the deck to the case's [`entries`], each with the deck entry it came from;
+//!   [`lines`]: its lines, and its points where it is a network;
 //! - [`convert`]: the equivalent TOML case, commented (`vfmoor convert`).
 
 pub mod convert;
 pub mod entries;
 pub mod lex;
+pub mod lines;
 pub mod options;
 pub mod outputs;
 pub mod tables;

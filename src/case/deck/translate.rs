@@ -1,13 +1,14 @@
 //! A deck translated into the tree a TOML case gives: each value an [`Entry`] that says which
 //! deck entry it came from, and [`Note`]s for what vfmoor does differently. Fixed points become
 //! the lines' anchors, Coupled (v1: Vessel) points their fairleads in the platform's body frame;
-//! a line written fairlead first is turned round. What vfmoor does not model is refused with
+//! a line written fairlead first is turned round; a deck with Free (v1: Connect) points becomes a
+//! mooring network (`super::lines`). What vfmoor does not model is refused with
 //! the deck line and what it would need.
 
 use super::entries::{Entries, Translation};
 use super::lex::{at, lex, Kind, Lexed, Note};
 use super::options;
-use super::outputs::{self, OutLine};
+use super::outputs;
 use super::tables::{self, Attach, PointRow, Version};
 use crate::Error;
 use std::path::Path;
@@ -15,10 +16,6 @@ use toml::Value;
 
 /// Simulated time of a deck [s]: MoorDyn's driver, or OpenFAST, sets it, not the deck.
 pub const DECK_DURATION: f64 = 60.0;
-
-fn array(v: [f64; 3]) -> Value {
-    Value::Array(v.iter().map(|x| Value::Float(*x)).collect())
-}
 
 /// The sections that need what vfmoor does not model are refused at their first row.
 fn refuse_sections(lexed: &Lexed, path: &Path) -> Result<(), Error> {
@@ -88,19 +85,7 @@ fn check_point(p: &PointRow, lines: &[tables::LineRow], path: &Path) -> Result<(
         format!(" (lines {} end on it)", on.join(", "))
     };
     match p.attach {
-        Attach::Fixed | Attach::Coupled => Ok(()),
-        Attach::Free => Err(at(
-            path,
-            p.line,
-            "Attachment",
-            format!(
-                "point {} is `{}`, a free point{joins}: a free point joins lines into a mooring network, and vfmoor \
-                 does not model mooring networks yet",
-                p.id, p.word
-            ),
-            "run this deck in MoorDyn, or give vfmoor lines that each run from a Fixed point to a Coupled point; \
-             decks with free points need vfmoor's mooring networks",
-        )),
+        Attach::Fixed | Attach::Coupled | Attach::Free => Ok(()),
         Attach::Body(b) => Err(at(
             path,
             p.line,
@@ -353,125 +338,17 @@ pub fn translate(text: &str, path: &Path) -> Result<Translation, Error> {
         );
     }
 
-    // [[lines]]
-    let cols = tables::line_columns(version);
-    let (mut out_lines, mut fairleads, mut swapped, mut flagged) =
-        (vec![], Vec::<(i64, Vec<usize>)>::new(), vec![], vec![]);
-    for (i, l) in lines.iter().enumerate() {
-        if !types.iter().any(|t| t.name == l.type_name) {
-            let known: Vec<&str> = types.iter().map(|t| t.name.as_str()).collect();
-            return Err(at(
-                path,
-                l.line,
-                cols[1],
-                format!("`{}` is not a line type of the deck", l.type_name),
-                format!("use one of the LINE TYPES: {}", known.join(", ")),
-            ));
-        }
-        let mut ends = [0, 1].map(|k| (k, points.iter().find(|p| p.id == l.ends[k])));
-        for (k, p) in ends {
-            if p.is_none() {
-                let ids: Vec<String> = points.iter().map(|p| p.id.to_string()).collect();
-                return Err(at(
-                    path,
-                    l.line,
-                    cols[2 + k],
-                    format!(
-                        "= {}: the deck has no point {} (its points: {})",
-                        l.ends[k],
-                        l.ends[k],
-                        ids.join(", ")
-                    ),
-                    "give the ID of a point of the POINTS section",
-                ));
-            }
-        }
-        let kinds = ends.map(|(_, p)| p.map(|p| p.attach));
-        if kinds == [Some(Attach::Coupled), Some(Attach::Fixed)] {
-            ends.swap(0, 1);
-            swapped.push(l.id.to_string());
-        } else if kinds != [Some(Attach::Fixed), Some(Attach::Coupled)] {
-            return Err(at(
-                path,
-                l.line,
-                "line ends",
-                format!(
-                    "line {} runs between two {} points: vfmoor's lines each run from a Fixed point (the anchor) to \
-                     a Coupled point (the fairlead)",
-                    l.id,
-                    if kinds[0] == Some(Attach::Fixed) {
-                        "Fixed"
-                    } else {
-                        "Coupled"
-                    }
-                ),
-                "attach one end to a Fixed point and the other to a Coupled point",
-            ));
-        }
-        let (a, f) = (ends[0].1.expect("checked"), ends[1].1.expect("checked"));
-        let fromp = |p: &PointRow, what: &str| format!("line {}: point {} ({}) X Y Z, {what}", p.line, p.id, p.word);
-        let froml = |c: &str| format!("line {}: line {}, {c}", l.line, l.id);
-        e.put(
-            "lines",
-            Some(i),
-            "type",
-            Value::String(l.type_name.clone()),
-            froml(cols[1]),
-        );
-        e.put("lines", Some(i), "anchor", array(a.pos), fromp(a, "global"));
-        e.put(
-            "lines",
-            Some(i),
-            "fairlead",
-            array(f.pos),
-            fromp(f, "in the platform's body frame"),
-        );
-        e.put("lines", Some(i), "length", Value::Float(l.length), froml(cols[4]));
-        e.put("lines", Some(i), "segments", Value::Integer(l.segments), froml(cols[5]));
-        out_lines.push(OutLine {
-            id: l.id,
-            swapped: ends[0].0 == 1,
-        });
-        match fairleads.iter_mut().find(|(p, _)| *p == f.id) {
-            Some((_, ls)) => ls.push(i + 1),
-            None => fairleads.push((f.id, vec![i + 1])),
-        }
-        if let Some(flags) = &l.flags {
-            flagged.push(format!("{} (`{flags}`)", l.id));
-        }
-    }
-    if !swapped.is_empty() {
-        notes.push(Note::at(
-            lines_sec.line,
-            format!(
-                "lines {} are written fairlead first (end A Coupled): vfmoor numbers their nodes from the anchor",
-                swapped.join(", ")
-            ),
-        ));
-    }
-    if !flagged.is_empty() {
-        notes.push(Note::at(
-            lines_sec.line,
-            format!(
-                "lines {} ask for their own output files: vfmoor writes no per-line files, its channels are in \
-                 timeseries.csv",
-                flagged.join(", ")
-            ),
-        ));
-    }
-    for p in points
-        .iter()
-        .filter(|p| p.attach == Attach::Coupled && p.extras.iter().any(|x| *x != 0.0))
-    {
-        notes.push(Note::at(
-            p.line,
-            format!(
-                "point {} is Coupled with a mass, volume, force or drag (M V FX FY FZ CdA Ca = {:?}): vfmoor's \
-                 fairleads carry none; the line tensions are the same, the load on the platform lacks them",
-                p.id, p.extras
-            ),
-        ));
-    }
+    // [[points]] (a network) and [[lines]]
+    let (out_lines, fairleads) = super::lines::put_lines(
+        &mut e,
+        &mut notes,
+        &types,
+        &points,
+        &lines,
+        version,
+        lines_sec.line,
+        path,
+    )?;
     notes.extend(outputs::note(lexed.section(Kind::Outputs), &out_lines, &fairleads));
     Ok(Translation {
         version,
