@@ -61,6 +61,24 @@ enum Cmd {
         #[arg(long = "set", value_name = "KEY=VALUE")]
         sets: Vec<String>,
     },
+    /// The offset curve: fairlead tensions and the restoring force against a horizontal offset.
+    Offsets {
+        case: PathBuf,
+        /// Offsets [m]: FROM:TO:STEP or a comma-separated list.
+        #[arg(long, default_value = "-20:20:2", allow_hyphen_values = true)]
+        surge: String,
+        /// Direction of the offsets from +x toward +y [deg].
+        #[arg(long, default_value_t = 0.0)]
+        direction: f64,
+        /// Also draw the curve into this PNG.
+        #[arg(long)]
+        png: Option<PathBuf>,
+        /// Print JSON instead of a table.
+        #[arg(long)]
+        json: bool,
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        sets: Vec<String>,
+    },
     /// Run the case in time and write DIR/timeseries.csv (streamed) and DIR/summary.json.
     Run {
         case: PathBuf,
@@ -221,33 +239,13 @@ fn main() {
 
 /// Loads a case and says its notes (what it asks for that is used differently) on stderr.
 fn load_case(path: &std::path::Path, sets: &[String]) -> Result<Case> {
-    let c = Case::load(path, sets)?;
-    for n in &c.notes {
-        eprintln!("note: {n}");
-    }
-    Ok(c)
+    Ok(Case::load_noted(path, sets)?)
 }
 
-fn parse_offset(s: &str) -> Result<[f64; 6]> {
-    let v: Vec<f64> = s
-        .split(',')
-        .map(|x| x.trim().parse::<f64>())
-        .collect::<Result<_, _>>()
-        .with_context(|| format!("--offset `{s}`: not six comma-separated numbers"))?;
-    if v.len() != 6 {
-        bail!(
-            "--offset `{s}`: give six values surge,sway,heave,roll,pitch,yaw (m and deg), e.g. --offset=-1,0,0,0,0,0"
-        );
-    }
-    Ok([v[0], v[1], v[2], v[3], v[4], v[5]])
-}
-
-/// The headline of an ensemble: realizations, throughput, and per fairlead the most probable
-/// maximum and the damage per hour.
 /// The pose of `--offset`, else the motion's at t = 0 [m, deg].
 fn pose_dofs(c: &Case, offset: Option<String>) -> Result<[f64; 6]> {
     match offset {
-        Some(s) => parse_offset(&s),
+        Some(s) => vfmoor::statics::parse_dofs(&s).map_err(|e| anyhow::anyhow!("--offset `{s}`: {e}")),
         None => Ok(c.motion.dofs_at(0.0)),
     }
 }
@@ -292,6 +290,18 @@ fn real_main() -> Result<()> {
             let dofs = pose_dofs(&c, offset)?;
             let k = vfmoor::statics::stiffness(&c.system, dofs, &c.water, &c.statics, step_m, step_deg)?;
             print_json_or(json, &k, || vfmoor::statics::describe_stiffness(&k))?;
+        }
+        Cmd::Offsets {
+            case,
+            surge,
+            direction,
+            png,
+            json,
+            sets,
+        } => {
+            let c = load_case(&case, &sets)?;
+            let text = vfmoor::drive::offsets::offsets(&c, &surge, direction, png.as_deref(), json);
+            print!("{}", text.map_err(anyhow::Error::msg)?);
         }
         Cmd::Run {
             case,

@@ -32,6 +32,11 @@ pub fn read_run(dir: &Path, label: &str) -> Result<Run, Error> {
     })
 }
 
+/// Whether channel `ch` is a force, drawn in kN.
+fn in_kn(ch: &str) -> bool {
+    ch.contains("Ten") || ch.contains("Thrust") || ch.starts_with("Fair") || ch.contains("Force")
+}
+
 /// Colours of successive series (matplotlib's first four).
 pub(crate) const COLOURS: [RGBColor; 4] = [
     RGBColor(31, 119, 180),
@@ -88,6 +93,18 @@ pub(crate) fn legend<'a, DB: DrawingBackend + 'a, CT: CoordTranslate>(
 
 /// Draws `channels` of `runs` from time `from` into `out` (PNG), titled `title`.
 pub fn plot(runs: &[Run], channels: &[String], from: f64, title: &str, out: &Path) -> Result<(), Error> {
+    plot_against(runs, channels, from, title, "time [s]", out)
+}
+
+/// As [`plot`], with the first column named `x_desc` on the horizontal axis.
+pub fn plot_against(
+    runs: &[Run],
+    channels: &[String],
+    from: f64,
+    title: &str,
+    x_desc: &str,
+    out: &Path,
+) -> Result<(), Error> {
     register_font();
     for ch in channels {
         for r in runs {
@@ -112,11 +129,7 @@ pub fn plot(runs: &[Run], channels: &[String], from: f64, title: &str, out: &Pat
             .iter()
             .map(|r| {
                 let i = r.header.iter().position(|h| h == ch).unwrap_or(0);
-                let scale = if ch.contains("Ten") || ch.contains("Thrust") || ch.starts_with("Fair") {
-                    1e-3
-                } else {
-                    1.0
-                };
+                let scale = if in_kn(ch) { 1e-3 } else { 1.0 };
                 (
                     r.label.clone(),
                     r.rows
@@ -136,7 +149,7 @@ pub fn plot(runs: &[Run], channels: &[String], from: f64, title: &str, out: &Pat
             continue;
         }
         let pad = ((y1 - y0) * 0.08).max(1e-9);
-        let unit = if ch.contains("Ten") || ch.contains("Thrust") || ch.starts_with("Fair") {
+        let unit = if in_kn(ch) {
             "kN"
         } else if ch.starts_with("PtfmR") || ch.starts_with("PtfmP") || ch.starts_with("PtfmY") {
             "deg"
@@ -153,7 +166,7 @@ pub fn plot(runs: &[Run], channels: &[String], from: f64, title: &str, out: &Pat
             .map_err(|e| plot_err(out, e))?;
         chart
             .configure_mesh()
-            .x_desc("time [s]")
+            .x_desc(x_desc)
             .y_desc(format!("{ch} [{unit}]"))
             .label_style(("sans-serif", 14))
             .draw()
@@ -183,4 +196,27 @@ pub fn run_args(args: &[String]) -> Vec<(PathBuf, String)> {
             ),
         })
         .collect()
+}
+
+/// The offset curve as panels against the offset: the restoring force, and every line's fairlead
+/// tension.
+pub fn plot_offsets(curve: &crate::statics::OffsetCurve, title: &str, out: &Path) -> Result<(), Error> {
+    let n = curve.rows.first().map_or(0, |r| r.fairlead_tensions.len());
+    let mut header = vec!["offset".to_string(), "RestoringForce".to_string()];
+    header.extend((1..=n).map(|i| format!("FairTen{i}")));
+    let rows = curve
+        .rows
+        .iter()
+        .map(|r| {
+            let mut v = vec![r.offset, r.restoring];
+            v.extend(r.fairlead_tensions.iter().copied());
+            v
+        })
+        .collect();
+    let run = Run {
+        label: format!("along {} deg", curve.direction_deg),
+        header: header.clone(),
+        rows,
+    };
+    plot_against(&[run], &header[1..], f64::NEG_INFINITY, title, "offset [m]", out)
 }

@@ -488,3 +488,41 @@ fn networks_show_their_points_in_check_statics_and_run() {
         "{out}"
     );
 }
+
+#[test]
+fn offsets_prints_the_curve_writes_the_png_and_refuses_a_bad_range() {
+    // `vfmoor offsets` (its numbers are checked against MoorPy in tests/oc3_statics.rs): the
+    // table, JSON with every offset's fairlead tensions and restoring force, the PNG, and a
+    // range that cannot be read named with its option.
+    let (ok, out, err) = vfmoor(&["offsets", "cases/oc3_statics.toml", "--surge=-10:10:10"]);
+    assert!(ok, "{err}");
+    assert!(
+        out.contains("| offset [m] | restoring [kN] | FairTen1 [kN] |") && out.contains("| 0 | 0.000 | 911.494 |"),
+        "{out}"
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let png = dir.path().join("offsets.png");
+    let (ok, out, err) = vfmoor(&[
+        "offsets",
+        "cases/oc3_statics.toml",
+        "--surge",
+        "-4,0,4",
+        "--direction",
+        "30",
+        "--json",
+        "--png",
+        png.to_str().unwrap(),
+    ]);
+    assert!(ok, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["direction_deg"], 30.0);
+    assert_eq!(v["rows"].as_array().unwrap().len(), 3);
+    assert_eq!(v["rows"][0]["fairlead_tensions"].as_array().unwrap().len(), 3);
+    assert!(v["rows"][2]["restoring"].as_f64().unwrap() > 0.0);
+    assert!(std::fs::metadata(&png).unwrap().len() > 1000);
+    let (ok, _, err) = vfmoor(&["offsets", "cases/oc3_statics.toml", "--surge", "5:-5:1"]);
+    assert!(
+        !ok && err.contains("--surge `5:-5:1`") && err.contains("FROM <= TO"),
+        "{err}"
+    );
+}

@@ -116,42 +116,53 @@ fn stiffness_by_central_differences_matches_moorpy() {
 
 #[test]
 fn offset_curve_matches_moorpy() {
+    // The offset curve of `vfmoor offsets` (statics::offset_curve), surge -20 to +20 m by 2 m,
+    // against MoorPy's: every line's fairlead tension and the restoring force.
     let case = case("oc3_statics.toml", &[]);
     let text = std::fs::read_to_string(data("moorpy_offset_curve.csv")).unwrap();
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
     let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
-    let (c_s, c_t) = (
+    let (c_s, c_r, c_t) = (
         col("surge_m"),
+        col("restoring_force_N(=-Fx)"),
         [col("L1_fair_T_N"), col("L2_fair_T_N"), col("L3_fair_T_N")],
     );
-    let mut checked = 0;
-    let mut worst: f64 = 0.0;
-    for row in lines {
-        let v: Vec<f64> = row.split(',').map(|x| x.parse().unwrap()).collect();
-        let surge = v[c_s];
-        if surge.abs() > 20.0 + 1e-9 {
-            continue;
-        }
-        let st = solve(&case, [surge, 0.0, 0.0, 0.0, 0.0, 0.0]);
+    let refs: Vec<Vec<f64>> = lines
+        .map(|row| row.split(',').map(|x| x.parse().unwrap()).collect())
+        .filter(|v: &Vec<f64>| v[c_s].abs() <= 20.0 + 1e-9)
+        .collect();
+    let offsets: Vec<f64> = refs.iter().map(|v| v[c_s]).collect();
+    let curve =
+        vfmoor::statics::offset_curve(&case.system, [0.0; 6], &case.water, &case.statics, &offsets, 0.0).unwrap();
+    let (mut worst, mut worst_r): (f64, f64) = (0.0, 0.0);
+    for (row, v) in curve.rows.iter().zip(&refs) {
         for (li, &c) in c_t.iter().enumerate() {
-            let e = rel(st.lines[li].fairlead_tension, v[c]);
+            let e = rel(row.fairlead_tensions[li], v[c]);
             worst = worst.max(e);
             // Every line's fairlead tension: measured worst 0.0739 %, tolerance 0.22 % (3x; issue
             // 2 had 0.5 %).
             assert!(
                 e < 2.2e-3,
-                "surge {surge} m, line {}: {:.1} vs {:.1} N",
+                "surge {} m, line {}: {:.1} vs {:.1} N",
+                row.offset,
                 li + 1,
-                st.lines[li].fairlead_tension,
+                row.fairlead_tensions[li],
                 v[c]
             );
         }
-        checked += 1;
+        // The restoring force, relative to the largest on the curve (it crosses zero).
+        worst_r = worst_r.max((row.restoring - v[c_r]).abs());
     }
+    let scale = refs.iter().map(|v| v[c_r].abs()).fold(0.0, f64::max);
     println!(
-        "offset curve: worst fairlead-tension difference {:.4} % over {checked} offsets",
-        100.0 * worst
+        "offset curve: worst fairlead-tension difference {:.4} %, restoring force {:.0} N = {:.4} % of the largest, over {} offsets",
+        100.0 * worst,
+        worst_r,
+        100.0 * worst_r / scale,
+        curve.rows.len()
     );
-    assert_eq!(checked, 21);
+    // Measured 0.042 % of the largest (626 N of 1.49 MN); tolerance 0.13 % (3x).
+    assert!(worst_r < 1.3e-3 * scale);
+    assert_eq!(curve.rows.len(), 21);
 }

@@ -31,6 +31,16 @@ impl Case {
         (self.duration / self.dt - 1e-9).ceil() as usize
     }
 
+    /// As [`Case::load`], saying the case's notes (what it asks for that is used differently)
+    /// on stderr, as every command does.
+    pub fn load_noted(path: &Path, sets: &[String]) -> Result<Case, Error> {
+        let c = Case::load(path, sets)?;
+        for n in &c.notes {
+            eprintln!("note: {n}");
+        }
+        Ok(c)
+    }
+
     /// Reads, overrides (`key=value` strings) and validates a case file: TOML, or a MoorDyn
     /// input deck (told by its content).
     pub fn load(path: &Path, sets: &[String]) -> Result<Case, Error> {

@@ -5,12 +5,14 @@
 //! - [`prescribed`] and [`coupled`]: the two drivers;
 //! - [`factory`]: where a backend request lands, and the line backend of a case;
 //! - [`channels`]: the output channels and how a row is filled;
-//! - [`run`]: `vfmoor run`; [`summary`]: `summary.json`, typed, and the writer that finishes a run.
+//! - [`run`]: `vfmoor run`; [`summary`]: `summary.json`, typed, and the writer that finishes a run;
+//! - [`offsets`]: `vfmoor offsets`.
 
 pub mod channels;
 pub mod coupled;
 pub mod driver;
 pub mod factory;
+pub mod offsets;
 pub mod prescribed;
 pub mod run;
 pub mod summary;
