@@ -19,10 +19,10 @@ use vfmoor::drive::{initial_statics, run, RunOptions};
 #[test]
 fn network_statics_match_moorpy() {
     // Every fairlead tension and every free point's position (joints included), matched to
-    // MoorPy's by the lines that meet there. The issue asks 0.5 % and 0.5 m. Measured: tensions
+    // MoorPy's by the lines that meet there. Required: 0.5 % and 0.5 m. Measured: tensions
     // within 0.112 % (semitaut), 0.029 % (clump), 0.003 % (delta), positions within 0.210 m,
     // 0.0049 m and 0.0026 m (see the printout).
-    // Tolerances 3x the worst of each case, at most the issue's. The semi-taut buoys sit 0.21 m
+    // Tolerances 3x the worst of each case, at most the required ones. The semi-taut buoys sit 0.21 m
     // below MoorPy's: the discretisation, which `semitaut_statics_converge_to_moorpy` shows.
     let refs: Value = serde_json::from_str(&std::fs::read_to_string(data("moorpy_networks.json")).unwrap()).unwrap();
     for (name, ten_tol, pos_tol) in [
@@ -143,7 +143,7 @@ fn semitaut_statics_converge_to_moorpy() {
 fn network_dynamics_match_moordyn() {
     // 200 s of prescribed surge from static equilibrium; over t >= 50 s the max, min, mean and
     // std of every fairlead tension, and the RMS of the difference between the series. The
-    // issue asks 3 % (or 18 kN) and an RMS under 5 % of MoorDyn's std. Measured: the statistics
+    // requirement is 3 % (or 18 kN) and an RMS under 5 % of MoorDyn's std. Measured: the statistics
     // within 0.79 kN (semitaut, 0.6 % of the line's min), 0.15 kN (clump) and 0.41 kN (delta);
     // RMS 0.44 %, 0.37 % and 0.28 % of MoorDyn's std. Tolerances 3x.
     for (name, stat_tol, rms_tol) in [

@@ -29,7 +29,7 @@ fn statics_of(case: &Case) -> statics::Statics {
 fn a_line_hanging_from_above_the_surface_carries_its_dry_part_in_air() {
     // A 60 m chain hangs from a fairlead 10 m above the still water level to a free end without
     // mass: the fairlead carries the weight in air of its 10 m above the surface and the wet
-    // weight of the 50 m below (closed form; the issue asks 0.5 %). Measured 7.7e-6 relative, and
+    // weight of the 50 m below (closed form; required: 0.5 %). Measured 7.7e-6 relative, and
     // 8.0e-6 for the same line wholly submerged: the relaxation's residual (the stretch, 3e-5 at
     // the top with EA 2e9, moves the crossing by 3e-4 m, 4e-6 of the load); tolerance 2.5e-5.
     let (m, d, rho, g) = (100.0, 0.1, 1025.0, 9.80665);
@@ -67,7 +67,7 @@ fn a_line_hanging_from_above_the_surface_carries_its_dry_part_in_air() {
 fn a_surface_buoy_floats_at_the_draught_that_balances_it() {
     // A 4 m tall, 6 m3 buoy of 2.5 t holding 40 m of hanging chain (free lower end): rho g V f =
     // M g + W with W the chain's wet weight, so the wet fraction f = (M g + W) / (rho g V) and the
-    // centre sits at z = (1/2 - f) H (closed form; the issue asks 1 %). The chain's top half
+    // centre sits at z = (1/2 - f) H (closed form; required: 1 %). The chain's top half
     // element is under water (f > 1/2). Measured 1.2e-5 m from the draught of 2.79 m (the
     // relaxation's residual); tolerance 4e-5 m.
     let (rho, g, h, v, mass) = (1025.0, 9.80665, 4.0, 6.0, 2500.0);
@@ -262,7 +262,7 @@ fn particle_masses(case: &Case) -> Vec<f64> {
 fn a_free_point_between_two_lines_in_vacuum_keeps_its_energy() {
     // Pushed sideways at 1 m/s, the point swings between its lines (period about 2.3 s) with all
     // damping off; kinetic (centred velocities) + gravity + elastic energy stays constant. The
-    // deviation is taken of the energy the push put in. The issue asks 0.5 % over 100 swings;
+    // deviation is taken of the energy the push put in. Required: 0.5 % over 100 swings;
     // measured 2.0e-5 of it over 103 swings; tolerance 6e-5.
     let case = two_line_point(1000.0);
     let st = statics_of(&case);
@@ -431,10 +431,10 @@ fn series(case: &Case, b: &mut dyn LineBackend, duration: f64, amplitude: &dyn F
 #[test]
 fn every_network_case_runs_the_same_on_the_gpu() {
     // The three shipped networks for 20 s on the GPU against the CPU: FairTen of every line and
-    // every free point's position. The issue asks f64 within 1e-8 relative and f32 within 0.5 %
+    // every free point's position. Required: f64 within 1e-8 relative and f32 within 0.5 %
     // of the static tension. Measured (lavapipe): FairTen f64 9.9e-11 of the static tension
     // (clump), 4.7e-10 (semitaut), 3.1e-11 (delta); f32 2.4e-4, 9.0e-4, 6.2e-5; positions f64
-    // within 1.5e-9 m, f32 within 1.8e-5 m. Tolerances 1e-8 and 0.5 % as asked (the f32 one is
+    // within 1.5e-9 m, f32 within 1.8e-5 m. Tolerances 1e-8 and 0.5 % as required (the f32 one is
     // 5.6x the worst), positions 5e-9 m and 6e-5 m (3x).
     let Some(ctx) = gpu() else { return };
     for name in ["clump.toml", "semitaut_network.toml", "oc3_delta.toml"] {
