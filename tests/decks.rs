@@ -47,17 +47,6 @@ fn statics(c: &Case) -> Statics {
     vfmoor::statics::solve(&c.system, &pose, &c.water, &c.statics).unwrap()
 }
 
-/// The CPU run of a case: the CSV header and rows.
-fn series(c: &Case) -> (Vec<String>, Vec<Vec<f64>>) {
-    let dir = tempfile::tempdir().unwrap();
-    let opts = RunOptions {
-        backend: Some(BackendChoice::Cpu),
-        ..RunOptions::new(dir.path(), 0.0)
-    };
-    let rep = run(c, &opts).unwrap();
-    read_csv(&rep.timeseries)
-}
-
 /// The largest relative difference of two runs, value by value (relative to max(|b|, 1)).
 fn largest_difference(a: &(Vec<String>, Vec<Vec<f64>>), b: &(Vec<String>, Vec<Vec<f64>>)) -> f64 {
     assert_eq!(a.0, b.0, "the same channels");
@@ -89,7 +78,7 @@ fn the_oc3_deck_is_the_oc3_case() {
         );
         assert!(e <= 1e-12, "line {}: {e}", l + 1);
     }
-    let worst = largest_difference(&series(&d), &series(&t));
+    let worst = largest_difference(&cpu_series(&d), &cpu_series(&t));
     println!("case (b), 20 s: largest relative difference deck - TOML {worst:e}");
     assert!(worst <= 1e-12, "{worst}");
 }
@@ -125,7 +114,7 @@ fn convert_writes_a_toml_case_that_gives_the_deck_run() {
     // The TOML case loads and runs as the deck does (same --set), value by value.
     let (c, d) = (load(&out, &CASE_B), load(&oc3_deck(), &CASE_B));
     assert!(c.notes.is_empty(), "a TOML case has no deck notes: {:?}", c.notes);
-    let worst = largest_difference(&series(&c), &series(&d));
+    let worst = largest_difference(&cpu_series(&c), &cpu_series(&d));
     println!("converted TOML - deck: largest relative difference {worst:e}");
     assert!(worst <= 1e-12, "{worst}");
 }
@@ -171,7 +160,7 @@ fn real_decks_load_settle_and_hold_their_static_state() {
         println!("--- {name}");
         let c = load(&deck(name), &["simulation.duration=2"]);
         let st = statics(&c);
-        let (h, rows) = series(&c);
+        let (h, rows) = cpu_series(&c);
         assert_eq!(rows.len(), 21, "{name}: rows every 0.1 s over 2 s");
         for (l, s) in st.lines.iter().enumerate() {
             assert!(s.converged, "{name} line {}: static solve unsettled", l + 1);

@@ -13,8 +13,7 @@
 mod common;
 use common::*;
 use serde_json::Value;
-use vfmoor::backend::BackendChoice;
-use vfmoor::drive::{initial_statics, run, RunOptions};
+use vfmoor::drive::initial_statics;
 
 #[test]
 fn network_statics_match_moorpy() {
@@ -152,28 +151,11 @@ fn network_dynamics_match_moordyn() {
         ("oc3_delta", 1.25e3, 0.0085),
     ] {
         let case = case(&format!("{name}.toml"), &[]);
-        let dir = tempfile::tempdir().unwrap();
-        let rep = run(
-            &case,
-            &RunOptions {
-                backend: Some(BackendChoice::Cpu),
-                ..RunOptions::new(dir.path(), 50.0)
-            },
-        )
-        .unwrap();
-        let (oh, ours) = read_csv(&rep.timeseries);
+        let (oh, ours) = cpu_series(&case);
         let (rh, refs) = read_csv(&data(&format!("moordyn_{name}.csv")));
-        assert_eq!(ours.len(), refs.len(), "both sampled every 0.1 s over 200 s");
         for (rc, ch) in rh.iter().enumerate().filter(|(_, h)| h.starts_with("FairTen")) {
             let c = oh.iter().position(|h| h == ch).unwrap();
-            let (mut a, mut b) = (vec![], vec![]);
-            for (o, r) in ours.iter().zip(&refs) {
-                assert!((o[0] - r[0]).abs() < 1e-6, "time columns differ");
-                if r[0] >= 50.0 - 1e-9 {
-                    a.push(o[c]);
-                    b.push(r[rc]);
-                }
-            }
+            let (a, b) = paired_from(&ours, c, &refs, rc, 50.0);
             let (sa, sb) = (stats(&a), stats(&b));
             for (k, s) in ["max", "min", "mean", "std"].iter().enumerate() {
                 println!(

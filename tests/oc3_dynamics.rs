@@ -29,17 +29,9 @@ fn case_b_matches_moordyn() {
     .unwrap();
     let (oh, ours) = read_csv(&rep.timeseries);
     let (_, refs) = read_csv(&data("moordyn_case_b_fairten.csv"));
-    assert_eq!(ours.len(), refs.len(), "both sampled every 0.1 s over 200 s");
     for line in 1..=3 {
         let c = oh.iter().position(|h| *h == format!("FairTen{line}")).unwrap();
-        let (mut a, mut b) = (vec![], vec![]);
-        for (o, r) in ours.iter().zip(&refs) {
-            assert!((o[0] - r[0]).abs() < 1e-6, "time columns differ");
-            if r[0] >= 50.0 - 1e-9 {
-                a.push(o[c]);
-                b.push(r[line]);
-            }
-        }
+        let (a, b) = paired_from(&ours, c, &refs, line, 50.0);
         let (sa, sb) = (stats(&a), stats(&b));
         // Measured differences [kN], max/min/mean/std: line 1 -0.25/-0.09/-0.16/-0.41; lines 2
         // and 3 -0.39/+0.44/-0.02/-0.24. Tolerances 3x, rounded up.

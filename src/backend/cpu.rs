@@ -8,7 +8,7 @@
 use super::LineBackend;
 use crate::kinematics::{Held, UniformCurrent, WaterKinematics};
 use crate::line::kernel::{end_forces, step_line, EndForces, NonFinite, StepSpan};
-use crate::line::net_kernel::{step_network, NetMut};
+use crate::line::net_kernel::{step_network, NetMut, NetScratch};
 use crate::line::state::{BatchState, LineMut};
 use crate::line::MooringSystem;
 use crate::vec3::V3;
@@ -43,6 +43,8 @@ pub struct CpuBackend<W: WaterKinematics = UniformCurrent> {
     /// Fairleads on the parabola through t_{n-1}, t_n, t_{n+1} instead of the straight line.
     pub parabolic_fairleads: bool,
     kinematics_seconds: f64,
+    /// A network's per-realization spans and end elements, reused every step.
+    net_scratch: Vec<NetScratch>,
 }
 
 impl<W: WaterKinematics> CpuBackend<W> {
@@ -71,6 +73,7 @@ impl<W: WaterKinematics> CpuBackend<W> {
             fair_prev: Vec::new(),
             parabolic_fairleads: false,
             kinematics_seconds: 0.0,
+            net_scratch: Vec::new(),
         };
         b.update_forces(0.0);
         b
@@ -204,21 +207,30 @@ impl<W: WaterKinematics> LineBackend for CpuBackend<W> {
         };
         let result = if sys.is_network() {
             // A network's lines meet at free points every substep: one realization per task.
-            let run = |(r, mut net): (usize, NetMut<'_>)| -> Result<(), (usize, NonFinite)> {
-                let spans: Vec<StepSpan> = (0..n_lines).map(|li| span(r * n_lines + li)).collect();
-                let mut ends = Vec::with_capacity(n_lines);
+            let run = |(r, (mut net, s)): (usize, (NetMut<'_>, &mut NetScratch))| -> Result<(), (usize, NonFinite)> {
+                s.spans.clear();
+                s.spans.extend((0..n_lines).map(|li| span(r * n_lines + li)));
                 let res = if hold {
-                    step_network(sys, |li| held_line(r, li), &mut net, &spans, &mut ends)
+                    step_network(sys, |li| held_line(r, li), &mut net, &s.spans, &mut s.ends)
                 } else {
-                    step_network(sys, |_| water, &mut net, &spans, &mut ends)
+                    step_network(sys, |_| water, &mut net, &s.spans, &mut s.ends)
                 };
                 res.map_err(|(li, nf)| (r * n_lines + li, nf))
             };
+            self.net_scratch
+                .resize_with(self.state.realizations, NetScratch::default);
+            // Disjoint views of every realization: one small Vec per coupling step.
             let nets = self.state.realizations_mut(sys);
             if self.parallel {
-                nets.into_par_iter().enumerate().try_for_each(run)
+                nets.into_par_iter()
+                    .zip(self.net_scratch.par_iter_mut())
+                    .enumerate()
+                    .try_for_each(run)
             } else {
-                nets.into_iter().enumerate().try_for_each(run)
+                nets.into_iter()
+                    .zip(self.net_scratch.iter_mut())
+                    .enumerate()
+                    .try_for_each(run)
             }
         } else {
             let run = |(idx, mut line): (usize, LineMut<'_>)| -> Result<(), (usize, NonFinite)> {

@@ -18,6 +18,14 @@ use crate::physics::seabed::seabed_force;
 use crate::physics::update::central_difference;
 use crate::vec3::{Sym3, V3};
 
+/// What [`step_network`] needs per realization besides its state, kept between coupling steps
+/// so that a step allocates nothing: each line's span, and its end elements.
+#[derive(Clone, Debug, Default)]
+pub struct NetScratch {
+    pub spans: Vec<StepSpan>,
+    pub ends: Vec<(Elem, Elem)>,
+}
+
 /// A free point's load, mass and added mass at step n, and its seabed contact area.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct PointSums {

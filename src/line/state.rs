@@ -123,6 +123,18 @@ impl BatchState {
         }
     }
 
+    /// Realization `r`'s whole network, mutable.
+    pub fn realization_mut(&mut self, sys: &MooringSystem, r: usize) -> NetMut<'_> {
+        let (n, e) = (sys.nodes_per_realization(), sys.elems_per_realization());
+        NetMut {
+            x: &mut self.x[r * n..(r + 1) * n],
+            x_prev: &mut self.x_prev[r * n..(r + 1) * n],
+            sigma: &mut self.sigma[r * e..(r + 1) * e],
+            length: &mut self.length[r * e..(r + 1) * e],
+            anchor: &mut self.anchor[r * n..(r + 1) * n],
+        }
+    }
+
     /// Every realization's whole network as disjoint mutable views.
     pub fn realizations_mut<'a>(&'a mut self, sys: &MooringSystem) -> Vec<NetMut<'a>> {
         let (npr, epr) = (sys.nodes_per_realization(), sys.elems_per_realization());

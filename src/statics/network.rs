@@ -83,7 +83,7 @@ pub fn solve_network(
     let mut ends = Vec::new();
     let max_steps = (opts.max_time / h).ceil() as usize;
     for step in 0..max_steps {
-        let mut net = st.realizations_mut(&relaxed).pop().expect("one realization");
+        let mut net = st.realization_mut(&relaxed, 0);
         if step_network(&relaxed, |_| water, &mut net, &spans, &mut ends).is_err() {
             return Err(Error::Statics(
                 "the network's dynamic relaxation became non-finite".into(),

@@ -35,6 +35,32 @@ pub fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
     (header, rows)
 }
 
+/// The CPU run of a case: the CSV header and rows of its `timeseries.csv`.
+pub fn cpu_series(c: &Case) -> (Vec<String>, Vec<Vec<f64>>) {
+    let dir = tempfile::tempdir().unwrap();
+    let opts = vfmoor::drive::RunOptions {
+        backend: Some(vfmoor::backend::BackendChoice::Cpu),
+        ..vfmoor::drive::RunOptions::new(dir.path(), 0.0)
+    };
+    let rep = vfmoor::drive::run(c, &opts).unwrap();
+    read_csv(&rep.timeseries)
+}
+
+/// Column `c` of `ours` and column `rc` of `refs` from time `from` on, row by row (their time
+/// columns must agree).
+pub fn paired_from(ours: &[Vec<f64>], c: usize, refs: &[Vec<f64>], rc: usize, from: f64) -> (Vec<f64>, Vec<f64>) {
+    assert_eq!(ours.len(), refs.len(), "both sampled at the same times");
+    let (mut a, mut b) = (vec![], vec![]);
+    for (o, r) in ours.iter().zip(refs) {
+        assert!((o[0] - r[0]).abs() < 1e-6, "time columns differ");
+        if r[0] >= from - 1e-9 {
+            a.push(o[c]);
+            b.push(r[rc]);
+        }
+    }
+    (a, b)
+}
+
 /// Relative difference |a - b| / |b|.
 pub fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs()
