@@ -100,6 +100,10 @@ enum Cmd {
         /// No progress output.
         #[arg(long)]
         quiet: bool,
+        /// Also write DIR/<case>.out, MoorDyn's whitespace table of the deck's OUTPUTS (or of
+        /// `output.channels`; default every channel).
+        #[arg(long)]
+        moordyn_out: bool,
     },
     /// Run N realizations of the case's random sea together (one GPU batch, or spread over the CPU
     /// cores) and write DIR/realizations.csv (statistics and fatigue damage per realization),
@@ -311,6 +315,7 @@ fn real_main() -> Result<()> {
             precision,
             sets,
             quiet,
+            moordyn_out,
         } => {
             let c = load_case(&case, &sets)?;
             let opts = RunOptions {
@@ -319,33 +324,9 @@ fn real_main() -> Result<()> {
                 progress: !quiet,
                 backend,
                 precision,
+                moordyn_out,
             };
-            let rep = run(&c, &opts)?;
-            let r = &rep.summary.run;
-            println!(
-                "{}: {} s simulated in {:.2} s ({:.0}x real time, {:.3e} node-steps/s, {}, mooring step {:.4} ms x {} per coupling step)",
-                case.display(),
-                serde_json::json!(r.simulated_seconds),
-                r.wall_seconds,
-                r.real_time_factor,
-                r.node_steps_per_second,
-                r.backend,
-                1e3 * r.mooring_dt,
-                r.substeps
-            );
-            for (name, s) in rep.summary.channels.iter().filter(|(n, _)| n.starts_with("FairTen")) {
-                println!(
-                    "  {name}: min {:.1} kN, max {:.1} kN, mean {:.1} kN",
-                    s.min / 1e3,
-                    s.max / 1e3,
-                    s.mean / 1e3
-                );
-            }
-            println!(
-                "results: {} and {}",
-                rep.timeseries.display(),
-                rep.summary_path.display()
-            );
+            print!("{}", run(&c, &opts)?.console(&case));
         }
         Cmd::Ensemble {
             case,

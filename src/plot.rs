@@ -220,3 +220,25 @@ pub fn plot_offsets(curve: &crate::statics::OffsetCurve, title: &str, out: &Path
     };
     plot_against(&[run], &header[1..], f64::NEG_INFINITY, title, "offset [m]", out)
 }
+
+/// A line's range graph (rows of arc length, tension min, max, mean [N], node height min, max,
+/// mean [m]) as two panels against the arc length.
+pub fn plot_range(rows: &[[f64; 7]], title: &str, out: &Path) -> Result<(), Error> {
+    let header: Vec<String> = ["arc length", "Tension", "NodeZ"].map(String::from).to_vec();
+    let runs: Vec<Run> = [("min", 1, 4), ("max", 2, 5), ("mean", 3, 6)]
+        .iter()
+        .map(|&(label, t, z)| Run {
+            label: label.into(),
+            header: header.clone(),
+            rows: rows.iter().map(|r| vec![r[0], r[t], r[z]]).collect(),
+        })
+        .collect();
+    plot_against(
+        &runs,
+        &header[1..],
+        f64::NEG_INFINITY,
+        title,
+        "arc length from end A [m]",
+        out,
+    )
+}

@@ -107,7 +107,8 @@ fn convert_writes_a_toml_case_that_gives_the_deck_run() {
         "length = 902.2 line 23: line 1, UnstrLen",
         "depth = 320.0 line 32: WtrDpth",
         "line 28: `dtM` = 0.001",
-        "vfmoor has no channel selection",
+        "name = \"FairTen1\", of = \"FairTen1\"",
+        "line 41: OUTPUTS",
     ] {
         assert!(flat.contains(want), "no `{want}` in the converted case");
     }

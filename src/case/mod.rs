@@ -9,6 +9,7 @@
 //! - [`sea`]: the sea of `[waves]`; [`platform`]: the floating system of a coupled case;
 //! - [`motion`]: prescribed motion, sinusoids or a table;
 //! - [`ensemble`]: `[ensemble]` and `[fatigue]`, and the inputs a realization draws;
+//! - [`output`]: `[output]`, the line shapes and the MoorDyn-style columns a run writes;
 //! - [`describe`]: what `vfmoor check` prints.
 
 pub mod checks;
@@ -19,6 +20,7 @@ pub mod load;
 pub mod model;
 pub mod motion;
 pub mod network;
+pub mod output;
 pub mod overrides;
 pub mod platform;
 pub mod sea;

@@ -1,6 +1,7 @@
 //! The resolved case: SI parameters of the mooring, its steps and motion, and the floating
 //! system of a coupled case.
 
+use super::output::OutputPlan;
 use super::spec::CaseFile;
 use crate::kinematics::UniformCurrent;
 use crate::line::stability::StepLimit;
@@ -47,6 +48,8 @@ pub struct Case {
     pub sea: Waves,
     /// The floating platform and its sea, for a coupled run.
     pub coupled: Option<Coupled>,
+    /// What a run writes beside its time series (`[output]`).
+    pub output: OutputPlan,
     /// What the case asked for that is used differently or not at all, said once by every
     /// command that loads it (on stderr).
     pub notes: Vec<String>,

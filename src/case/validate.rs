@@ -36,6 +36,7 @@ pub fn validate(spec: CaseFile, file: &Path) -> Result<Case, Error> {
     let mut notes = vec![];
     let mooring = choose_mooring_step(&system, sim, file, &mut notes)?;
     let statics = statics(&spec, file)?;
+    let output = super::output::resolve(&spec.output, &system, file)?;
     let sea = sea::sea(&spec, &env, file)?;
     let coupled = resolve_coupled(&spec, &env, file, sea.clone(), true)?;
     validate_ensemble(&spec, file)?;
@@ -68,6 +69,7 @@ pub fn validate(spec: CaseFile, file: &Path) -> Result<Case, Error> {
         output_every,
         mooring,
         statics,
+        output,
         spec,
     })
 }

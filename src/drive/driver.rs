@@ -83,6 +83,8 @@ pub struct Row<'a> {
     pub values: &'a [f64],
     /// Whether it is an output row (every `output_dt`), not only a coupling step.
     pub output: bool,
+    /// The realization's node positions (with [`Rows::OutputWithPositions`]).
+    pub positions: Option<&'a [V3]>,
 }
 
 /// Where rows go.
@@ -92,6 +94,8 @@ pub type RowSink<'a> = dyn FnMut(Row<'_>) -> Result<(), Error> + 'a;
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Rows {
     Output,
+    /// The output rows, each with the node positions.
+    OutputWithPositions,
     EveryStep,
 }
 
@@ -112,11 +116,16 @@ pub fn run_loop(
         let t = d.steps_done() as f64 * case.dt;
         for r in 0..d.realizations() {
             d.layout().fill(&d.frame(r), row);
+            let positions = match rows {
+                Rows::OutputWithPositions if output => Some(d.backend().positions(r)?),
+                _ => None,
+            };
             sink(Row {
                 realization: r,
                 t,
                 values: row,
                 output,
+                positions: positions.as_deref(),
             })?;
         }
         Ok(())

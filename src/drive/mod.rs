@@ -5,6 +5,8 @@
 //! - [`prescribed`] and [`coupled`]: the two drivers;
 //! - [`factory`]: where a backend request lands, and the line backend of a case;
 //! - [`channels`]: the output channels and how a row is filled;
+//! - [`outputs`]: what a run writes beside its channels, as `[output]` asks; [`lineout`]: the
+//!   line files, VTK and range graphs;
 //! - [`run`]: `vfmoor run`; [`summary`]: `summary.json`, typed, and the writer that finishes a run;
 //! - [`offsets`]: `vfmoor offsets`.
 
@@ -12,7 +14,9 @@ pub mod channels;
 pub mod coupled;
 pub mod driver;
 pub mod factory;
+pub mod lineout;
 pub mod offsets;
+pub mod outputs;
 pub mod prescribed;
 pub mod run;
 pub mod summary;

@@ -2,8 +2,9 @@
 //! everything so far on disk.
 
 use super::coupled::CoupledBatch;
-use super::driver::{initial_statics, run_loop, warn_unconverged, Driver, Row, Rows};
+use super::driver::{initial_statics, run_loop, warn_unconverged, Driver, Row};
 use super::factory::{self, Water};
+use super::outputs::RunOutputs;
 use super::prescribed::Prescribed;
 use super::summary::{self, PlatformSummary, RunInfo, RunReport, RunStatus, RunSummary};
 use crate::backend::BackendChoice;
@@ -28,6 +29,8 @@ pub struct RunOptions {
     /// Backend and precision (default: the case file's).
     pub backend: Option<BackendChoice>,
     pub precision: Option<Precision>,
+    /// Also write MoorDyn's `.out` table (`output.moordyn_out`).
+    pub moordyn_out: bool,
 }
 
 impl RunOptions {
@@ -39,6 +42,7 @@ impl RunOptions {
             progress: false,
             backend: None,
             precision: None,
+            moordyn_out: false,
         }
     }
 }
@@ -64,7 +68,15 @@ pub fn run(case: &Case, opts: &RunOptions) -> Result<RunReport, Error> {
         Some(cp) => Box::new(CoupledBatch::new(case, vec![cp], backend)),
         None => Box::new(Prescribed::new(case, backend)),
     };
-    let mut writer = SeriesWriter::create(&ts_path, driver.layout().names().to_vec(), opts.stats_from)?;
+    let mut extra = RunOutputs::create(
+        case,
+        driver.layout().names(),
+        &opts.out_dir,
+        opts.stats_from,
+        opts.moordyn_out,
+    )?;
+    let mut writer = SeriesWriter::create(&ts_path, extra.names().to_vec(), opts.stats_from)?;
+    let rows = extra.rows();
     let progress = opts.progress && std::io::stderr().is_terminal();
     let t_loop = Instant::now();
     let mut last_report = t_loop;
@@ -85,8 +97,8 @@ pub fn run(case: &Case, opts: &RunOptions) -> Result<RunReport, Error> {
         run_loop(
             driver.as_mut(),
             case,
-            Rows::Output,
-            &mut |r: Row<'_>| writer.write(r.t, r.values),
+            rows,
+            &mut |r: Row<'_>| writer.write(r.t, extra.row(r.t, r.values, r.positions)?),
             &mut tick,
         )
     })?;
@@ -94,8 +106,10 @@ pub fn run(case: &Case, opts: &RunOptions) -> Result<RunReport, Error> {
         eprintln!();
     }
     let wall = t_loop.elapsed().as_secs_f64();
+    // What the record makes (range graphs, the VTK index), a failed run's too.
+    let files = extra.finish()?;
     let summary = summarize(case, opts, &st, driver.as_ref(), &target, &writer, static_wall, wall);
-    summary::finish(summary, failure, t_total, ts_path, summary_path)
+    summary::finish(summary, failure, t_total, ts_path, summary_path, files)
 }
 
 #[allow(clippy::too_many_arguments)]

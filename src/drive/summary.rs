@@ -16,6 +16,47 @@ pub struct RunReport {
     pub summary: RunSummary,
     pub timeseries: PathBuf,
     pub summary_path: PathBuf,
+    /// The other files written (line shapes, range graphs, VTK, the `.out` table).
+    pub files: Vec<PathBuf>,
+}
+
+impl RunReport {
+    /// What `vfmoor run` prints when the run of `case` is done.
+    pub fn console(&self, case: &Path) -> String {
+        use std::fmt::Write as _;
+        let r = &self.summary.run;
+        let mut s = format!(
+            "{}: {} s simulated in {:.2} s ({:.0}x real time, {:.3e} node-steps/s, {}, mooring step {:.4} ms x {} per coupling step)\n",
+            case.display(),
+            serde_json::json!(r.simulated_seconds),
+            r.wall_seconds,
+            r.real_time_factor,
+            r.node_steps_per_second,
+            r.backend,
+            1e3 * r.mooring_dt,
+            r.substeps
+        );
+        for (name, c) in self.summary.channels.iter().filter(|(n, _)| n.starts_with("FairTen")) {
+            let _ = writeln!(
+                s,
+                "  {name}: min {:.1} kN, max {:.1} kN, mean {:.1} kN",
+                c.min / 1e3,
+                c.max / 1e3,
+                c.mean / 1e3
+            );
+        }
+        let _ = writeln!(
+            s,
+            "results: {} and {}",
+            self.timeseries.display(),
+            self.summary_path.display()
+        );
+        if !self.files.is_empty() {
+            let dirs: Vec<String> = self.files.iter().map(|f| f.display().to_string()).collect();
+            let _ = writeln!(s, "also: {}", dirs.join(", "));
+        }
+        s
+    }
 }
 
 /// How a run ended.
@@ -124,6 +165,7 @@ pub fn finish(
     t_total: Instant,
     timeseries: PathBuf,
     summary_path: PathBuf,
+    files: Vec<PathBuf>,
 ) -> Result<RunReport, Error> {
     if let Some(e) = &failure {
         summary.run.error = Some(e.to_string());
@@ -139,6 +181,7 @@ pub fn finish(
             summary,
             timeseries,
             summary_path,
+            files,
         }),
     }
 }

@@ -9,6 +9,7 @@ pub mod catenary;
 pub mod kernel;
 pub mod net_kernel;
 pub mod network;
+pub mod shape;
 pub mod stability;
 pub mod state;
 

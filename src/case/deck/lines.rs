@@ -6,7 +6,7 @@
 
 use super::entries::Entries;
 use super::lex::{at, Note};
-use super::outputs::OutLine;
+use super::outputs::{OutLine, OutPoint, OutView};
 use super::tables::{self, Attach, LineRow, LineTypeRow, PointRow, Version};
 use crate::Error;
 use std::path::Path;
@@ -72,10 +72,8 @@ fn put_points(e: &mut Entries, notes: &mut Vec<Note>, points: &[PointRow]) {
     }
 }
 
-/// Per Coupled point's ID, the (1-based) lines ending there.
-pub type Fairleads = Vec<(i64, Vec<usize>)>;
-
-/// The deck's lines into `e`; returns the lines as the OUTPUTS see them and the fairleads.
+/// The deck's lines into `e` (and `output.lines`, the lines with output flags); returns the deck
+/// as the OUTPUTS see it.
 #[allow(clippy::too_many_arguments)]
 pub fn put_lines(
     e: &mut Entries,
@@ -86,13 +84,21 @@ pub fn put_lines(
     version: Version,
     section_line: usize,
     path: &Path,
-) -> Result<(Vec<OutLine>, Fairleads), Error> {
+) -> Result<OutView, Error> {
     let network = points.iter().any(|p| p.attach == Attach::Free);
     if network {
         put_points(e, notes, points);
     }
     let cols = tables::line_columns(version);
-    let (mut out_lines, mut fairleads, mut swapped, mut flagged) = (vec![], Fairleads::new(), vec![], vec![]);
+    let (mut out_lines, mut swapped, mut flagged, mut shaped) = (vec![], vec![], vec![], vec![]);
+    let mut out_points: Vec<OutPoint> = points
+        .iter()
+        .map(|p| OutPoint {
+            id: p.id,
+            kind: p.attach,
+            ends: vec![],
+        })
+        .collect();
     for (i, l) in lines.iter().enumerate() {
         if !types.iter().any(|t| t.name == l.type_name) {
             let known: Vec<&str> = types.iter().map(|t| t.name.as_str()).collect();
@@ -174,15 +180,18 @@ pub fn put_lines(
         e.put("lines", Some(i), "segments", Value::Integer(l.segments), froml(cols[5]));
         out_lines.push(OutLine {
             id: l.id,
+            segments: l.segments,
             swapped: ends[0].0 == 1,
         });
-        if b.attach == Attach::Coupled {
-            match fairleads.iter_mut().find(|(p, _)| *p == b.id) {
-                Some((_, ls)) => ls.push(i + 1),
-                None => fairleads.push((b.id, vec![i + 1])),
+        for (pt, at_b) in [(a.id, false), (b.id, true)] {
+            if let Some(op) = out_points.iter_mut().find(|p| p.id == pt) {
+                op.ends.push((i + 1, at_b));
             }
         }
         if let Some(flags) = &l.flags {
+            if flags.chars().any(|c| "ptPT".contains(c)) {
+                shaped.push(Value::Integer(i as i64 + 1));
+            }
             flagged.push(format!("{} (`{flags}`)", l.id));
         }
     }
@@ -199,8 +208,9 @@ pub fn put_lines(
         notes.push(Note::at(
             section_line,
             format!(
-                "lines {} ask for their own output files: vfmoor writes no per-line files, its channels are in \
-                 timeseries.csv",
+                "lines {} ask for their own output files: those with p or t write their node positions and segment \
+                 tensions to lines/ (output.lines), with a range graph and touchdown channels; vfmoor writes no node \
+                 velocities, forces or curvature",
                 flagged.join(", ")
             ),
         ));
@@ -218,5 +228,18 @@ pub fn put_lines(
             ),
         ));
     }
-    Ok((out_lines, fairleads))
+    if !shaped.is_empty() {
+        e.put(
+            "output",
+            None,
+            "lines",
+            Value::Array(shaped),
+            format!("line {section_line}: the lines' output flags p and t"),
+        );
+    }
+    Ok(OutView {
+        lines: out_lines,
+        points: out_points,
+        network,
+    })
 }

@@ -339,7 +339,7 @@ pub fn translate(text: &str, path: &Path) -> Result<Translation, Error> {
     }
 
     // [[points]] (a network) and [[lines]]
-    let (out_lines, fairleads) = super::lines::put_lines(
+    let view = super::lines::put_lines(
         &mut e,
         &mut notes,
         &types,
@@ -349,7 +349,12 @@ pub fn translate(text: &str, path: &Path) -> Result<Translation, Error> {
         lines_sec.line,
         path,
     )?;
-    notes.extend(outputs::note(lexed.section(Kind::Outputs), &out_lines, &fairleads));
+    let outs = lexed.section(Kind::Outputs);
+    let (columns, note) = outputs::columns(outs, &view);
+    if let (Some(c), Some(sec)) = (columns, outs) {
+        e.put("output", None, "channels", c, format!("line {}: OUTPUTS", sec.line));
+    }
+    notes.extend(note);
     Ok(Translation {
         version,
         entries: e.into_inner(),

@@ -10,10 +10,12 @@ use serde::{Deserialize, Deserializer, Serialize};
 mod ensemble;
 mod floating;
 mod network;
+mod output;
 
 pub use ensemble::{EnsembleSpec, FatigueSpec, VarySpec};
 pub use floating::{BodySpec, InitialSpec, MorisonSpec, PlatformSpec, RotorSpec, WavesSpec, WindSpec};
 pub use network::{PointSpec, SectionSpec};
+pub use output::{ChannelPick, LineFormat, LineSelect, OutputSpec};
 
 /// A whole case file.
 #[derive(Clone, Debug, Deserialize, Serialize)]
@@ -54,6 +56,9 @@ pub struct CaseFile {
     /// The T-N curve of the fatigue damage in ensembles.
     #[serde(default)]
     pub fatigue: FatigueSpec,
+    /// Line shapes, VTK and MoorDyn-style output of `vfmoor run`.
+    #[serde(default)]
+    pub output: OutputSpec,
 }
 
 /// `[simulation]`.
