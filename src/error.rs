@@ -26,6 +26,10 @@ pub enum Error {
         time: f64,
     },
 
+    /// The run was stopped by SIGINT or SIGTERM.
+    #[error("interrupted at t = {time} s; the outputs up to then are kept (summary.json says `interrupted`)")]
+    Interrupted { time: f64 },
+
     /// The platform of a coupled run blew up.
     #[error(
         "the platform state became non-finite at t = {time:.3} s in realization {realization}; the output so far is kept\n  \

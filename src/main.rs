@@ -97,9 +97,12 @@ enum Cmd {
         precision: Option<Precision>,
         #[arg(long = "set", value_name = "KEY=VALUE")]
         sets: Vec<String>,
-        /// No progress output.
+        /// No progress, notes or summary (warnings and errors still show).
         #[arg(long)]
         quiet: bool,
+        /// Replace the outputs of an earlier run in DIR (without it, a folder with files is refused).
+        #[arg(long)]
+        force: bool,
         /// Also write DIR/<case>.out, MoorDyn's whitespace table of the deck's OUTPUTS (or of
         /// `output.channels`; default every channel).
         #[arg(long)]
@@ -237,7 +240,9 @@ enum Cmd {
 fn main() {
     if let Err(e) = real_main() {
         eprintln!("error: {e:#}");
-        std::process::exit(1);
+        // 130, as a shell reports a process stopped by Ctrl-C.
+        let interrupted = matches!(e.downcast_ref(), Some(vfmoor::Error::Interrupted { .. }));
+        std::process::exit(if interrupted { 130 } else { 1 });
     }
 }
 
@@ -316,8 +321,14 @@ fn real_main() -> Result<()> {
             sets,
             quiet,
             moordyn_out,
+            force,
         } => {
-            let c = load_case(&case, &sets)?;
+            let c = if quiet {
+                Case::load(&case, &sets)?
+            } else {
+                load_case(&case, &sets)?
+            };
+            vfmoor::drive::interrupt::install();
             let opts = RunOptions {
                 out_dir: out.clone(),
                 stats_from,
@@ -325,8 +336,13 @@ fn real_main() -> Result<()> {
                 backend,
                 precision,
                 moordyn_out,
+                force,
+                quiet,
             };
-            print!("{}", run(&c, &opts)?.console(&case));
+            let rep = run(&c, &opts)?;
+            if !quiet {
+                print!("{}", rep.console(&case));
+            }
         }
         Cmd::Ensemble {
             case,

@@ -273,3 +273,43 @@ fn bad_output_keys_name_the_key_and_the_fix() {
     let e = run(&c, &opts).map(|_| ()).unwrap_err().to_string();
     assert!(e.contains("output.channels") && e.contains("FairTen1"), "{e}");
 }
+
+#[test]
+fn the_gpu_backend_writes_the_same_line_files() {
+    // The line files read node positions back from the device at each output time: the GPU (f64)
+    // run's must be the CPU run's, as its fairlead tensions are (tests/gpu_runs.rs).
+    if common::gpu().is_none() {
+        return;
+    }
+    let (a, b) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
+    let sets: Vec<String> = MOTION
+        .iter()
+        .chain(&["simulation.duration=5", "output.lines=[2]"])
+        .map(|s| s.to_string())
+        .collect();
+    let c = Case::load(&data("moordyn_oc3_N30.dat"), &sets).unwrap();
+    for (dir, backend) in [(&a, "cpu"), (&b, "gpu")] {
+        let opts = RunOptions {
+            backend: Some(backend.parse().unwrap()),
+            precision: Some(vfmoor::gpu::Precision::F64),
+            ..RunOptions::new(dir.path(), 0.0)
+        };
+        run(&c, &opts).unwrap_or_else(|e| panic!("{e}"));
+    }
+    let (_, cpu) = read_csv(&a.path().join("lines/line2.csv"));
+    let (_, gpu) = read_csv(&b.path().join("lines/line2.csv"));
+    assert_eq!(cpu.len(), gpu.len());
+    let n = c.system.lines[1].segments;
+    let (mut dx, mut dt) = (0.0f64, 0.0f64);
+    for (p, q) in cpu.iter().zip(&gpu) {
+        for k in 1..1 + 3 * (n + 1) {
+            dx = dx.max((p[k] - q[k]).abs());
+        }
+        for k in 1 + 3 * (n + 1)..p.len() {
+            dt = dt.max((p[k] - q[k]).abs() / p[k].abs().max(1e3));
+        }
+    }
+    println!("GPU - CPU line file: positions {dx:.1e} m, tensions {dt:.1e} relative");
+    // Measured 1.9e-10 m and 2.2e-11 on lavapipe; tolerances 6e-10 m and 7e-11 (3x).
+    assert!(dx < 6e-10 && dt < 7e-11, "{dx} {dt}");
+}

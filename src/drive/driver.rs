@@ -137,6 +137,15 @@ pub fn run_loop(
         if let Err(e) = driver.step() {
             return Ok(Some(e));
         }
+        if super::interrupt::requested() {
+            let output = (n + 1) % case.output_every == 0;
+            if output || rows == Rows::EveryStep {
+                emit(driver, &mut row, output)?;
+            }
+            return Ok(Some(Error::Interrupted {
+                time: (n + 1) as f64 * case.dt,
+            }));
+        }
         let output = (n + 1) % case.output_every == 0;
         if output || rows == Rows::EveryStep {
             emit(driver, &mut row, output)?;

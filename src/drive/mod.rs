@@ -7,6 +7,7 @@
 //! - [`channels`]: the output channels and how a row is filled;
 //! - [`outputs`]: what a run writes beside its channels, as `[output]` asks; [`lineout`]: the
 //!   line files, VTK and range graphs;
+//! - [`interrupt`]: Ctrl-C and SIGTERM during a run;
 //! - [`run`]: `vfmoor run`; [`summary`]: `summary.json`, typed, and the writer that finishes a run;
 //! - [`offsets`]: `vfmoor offsets`.
 
@@ -14,6 +15,7 @@ pub mod channels;
 pub mod coupled;
 pub mod driver;
 pub mod factory;
+pub mod interrupt;
 pub mod lineout;
 pub mod offsets;
 pub mod outputs;

@@ -14,7 +14,7 @@ use crate::output::SeriesWriter;
 use crate::statics::Statics;
 use crate::Error;
 use std::io::IsTerminal;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 /// Options of `vfmoor run`.
@@ -31,6 +31,10 @@ pub struct RunOptions {
     pub precision: Option<Precision>,
     /// Also write MoorDyn's `.out` table (`output.moordyn_out`).
     pub moordyn_out: bool,
+    /// Replace the outputs of an earlier run in `out_dir` (else a folder with files is refused).
+    pub force: bool,
+    /// No notes on stderr (warnings and errors still show).
+    pub quiet: bool,
 }
 
 impl RunOptions {
@@ -43,6 +47,8 @@ impl RunOptions {
             backend: None,
             precision: None,
             moordyn_out: false,
+            force: false,
+            quiet: false,
         }
     }
 }
@@ -50,20 +56,31 @@ impl RunOptions {
 /// Runs a case to completion, or to its first failure with everything so far on disk.
 pub fn run(case: &Case, opts: &RunOptions) -> Result<RunReport, Error> {
     let t_total = Instant::now();
-    std::fs::create_dir_all(&opts.out_dir).map_err(|e| Error::io(&opts.out_dir, e))?;
-    let ts_path = opts.out_dir.join("timeseries.csv");
-    let summary_path = opts.out_dir.join("summary.json");
+    check_out_dir(&opts.out_dir, opts.force)?;
+    if opts.stats_from > case.duration {
+        eprintln!(
+            "warning: --stats-from {} s is after the end of the run ({} s): the steady statistics will be empty",
+            opts.stats_from, case.duration
+        );
+    }
     let st = initial_statics(case)?;
     let static_wall = t_total.elapsed().as_secs_f64();
     warn_unconverged(case, &st);
     let target = factory::resolve(case, opts.backend, opts.precision, None)?;
-    if let Some(n) = target.note() {
-        eprintln!("{n}");
-    }
-    if let Some(a) = target.adapter() {
-        eprintln!("gpu adapter: {a}");
+    if !opts.quiet {
+        if let Some(n) = target.note() {
+            eprintln!("{n}");
+        }
+        if let Some(a) = target.adapter() {
+            eprintln!("gpu adapter: {a}");
+        }
     }
     let backend = factory::make(case, &st, 1, Water::of(case), &target)?;
+    // The folder is made once the run can start: a case that fails its statics or its backend
+    // leaves none.
+    clear_out_dir(&opts.out_dir, opts.force)?;
+    let ts_path = opts.out_dir.join("timeseries.csv");
+    let summary_path = opts.out_dir.join("summary.json");
     let mut driver: Box<dyn Driver + '_> = match &case.coupled {
         Some(cp) => Box::new(CoupledBatch::new(case, vec![cp], backend)),
         None => Box::new(Prescribed::new(case, backend)),
@@ -110,6 +127,55 @@ pub fn run(case: &Case, opts: &RunOptions) -> Result<RunReport, Error> {
     let files = extra.finish()?;
     let summary = summarize(case, opts, &st, driver.as_ref(), &target, &writer, static_wall, wall);
     summary::finish(summary, failure, t_total, ts_path, summary_path, files)
+}
+
+/// Refuses an output folder that holds files, unless `force`.
+fn check_out_dir(dir: &Path, force: bool) -> Result<(), Error> {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return Ok(());
+    };
+    let names: Vec<String> = entries
+        .filter_map(|e| e.ok())
+        .map(|e| e.file_name().to_string_lossy().to_string())
+        .collect();
+    let run_folder = names.iter().any(|n| n == "summary.json" || n == "timeseries.csv");
+    if names.is_empty() || (force && run_folder) {
+        return Ok(());
+    }
+    if force {
+        return Err(Error::input(
+            dir,
+            "--out",
+            "holds files but no summary.json or timeseries.csv: it is not a run's folder, and --force only replaces a run's outputs",
+            "give a new or empty folder",
+        ));
+    }
+    let shown = names.iter().take(4).cloned().collect::<Vec<_>>().join(", ");
+    Err(Error::input(
+        dir,
+        "--out",
+        format!(
+            "the folder holds files ({shown}{})",
+            if names.len() > 4 { ", ..." } else { "" }
+        ),
+        "give a new or empty folder, or add --force to delete what it holds and write this run there",
+    ))
+}
+
+/// Creates the output folder, first emptying it with `force`, so that no two runs' files mix.
+fn clear_out_dir(dir: &Path, force: bool) -> Result<(), Error> {
+    if force && dir.is_dir() {
+        for e in std::fs::read_dir(dir).map_err(|e| Error::io(dir, e))?.flatten() {
+            let p = e.path();
+            let r = if p.is_dir() {
+                std::fs::remove_dir_all(&p)
+            } else {
+                std::fs::remove_file(&p)
+            };
+            r.map_err(|e| Error::io(&p, e))?;
+        }
+    }
+    std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))
 }
 
 #[allow(clippy::too_many_arguments)]

@@ -36,7 +36,21 @@ impl RunReport {
             1e3 * r.mooring_dt,
             r.substeps
         );
-        for (name, c) in self.summary.channels.iter().filter(|(n, _)| n.starts_with("FairTen")) {
+        let from = self.summary.stats_from;
+        let stats = if from > 0.0 && !self.summary.steady.is_empty() {
+            let _ = writeln!(s, "  from t = {from} s (--stats-from):");
+            &self.summary.steady
+        } else {
+            if from > 0.0 {
+                let _ = writeln!(
+                    s,
+                    "  no output row at or after --stats-from {from} s (the run ends at {} s): over the whole record:",
+                    r.simulated_seconds
+                );
+            }
+            &self.summary.channels
+        };
+        for (name, c) in stats.iter().filter(|(n, _)| n.starts_with("FairTen")) {
             let _ = writeln!(
                 s,
                 "  {name}: min {:.1} kN, max {:.1} kN, mean {:.1} kN",
@@ -65,6 +79,8 @@ impl RunReport {
 pub enum RunStatus {
     Completed,
     Failed,
+    /// Stopped by SIGINT or SIGTERM; `simulated_seconds` is the time reached.
+    Interrupted,
 }
 
 /// `summary.json` of `vfmoor run`.
@@ -169,7 +185,10 @@ pub fn finish(
 ) -> Result<RunReport, Error> {
     if let Some(e) = &failure {
         summary.run.error = Some(e.to_string());
-        summary.run.status = RunStatus::Failed;
+        summary.run.status = match e {
+            Error::Interrupted { .. } => RunStatus::Interrupted,
+            _ => RunStatus::Failed,
+        };
     }
     summary.run.total_wall_seconds = t_total.elapsed().as_secs_f64();
     let text =

@@ -217,7 +217,12 @@ pub fn translate(text: &str, path: &Path) -> Result<Translation, Error> {
         match opt {
             Some(v) => e.val("environment", key, v),
             None => {
-                let from = format!("not in the deck: MoorDyn's default {name} = {default}");
+                let whose = if key == "gravity" {
+                    "OpenFAST's (MoorDyn-C's default is 9.81)"
+                } else {
+                    "MoorDyn's default"
+                };
+                let from = format!("not in the deck: {whose} {name} = {default}");
                 e.put("environment", None, key, Value::Float(default), from);
                 notes.push(Note {
                     line: None,
@@ -227,8 +232,8 @@ pub fn translate(text: &str, path: &Path) -> Result<Translation, Error> {
                         "environment.rho_water"
                     }),
                     text: format!(
-                        "the deck gives no `{name}`: vfmoor takes MoorDyn's default {default} (OpenFAST passes its \
-                         own from the glue code)"
+                        "the deck gives no `{name}`: vfmoor takes {whose} {default} (OpenFAST passes its own from the \
+                         glue code; add `{name}` to the OPTIONS to match another run)"
                     ),
                 });
             }

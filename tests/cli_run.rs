@@ -1,0 +1,194 @@
+//! `vfmoor run` and its output folder as a user meets them: a folder with files refused, `--force`,
+//! Ctrl-C, `--stats-from` on the console, `--quiet`, and no folder left by a case that fails.
+
+mod common;
+use common::*;
+use std::process::{Command, Stdio};
+
+fn vfmoor(args: &[&str]) -> (Option<i32>, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_vfmoor"))
+        .args(args)
+        .current_dir(root())
+        .output()
+        .unwrap();
+    (
+        out.status.code(),
+        String::from_utf8_lossy(&out.stdout).into(),
+        String::from_utf8_lossy(&out.stderr).into(),
+    )
+}
+
+fn summary(dir: &std::path::Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap()
+}
+
+#[test]
+fn run_refuses_a_folder_with_files_and_force_replaces_a_runs_outputs() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("r");
+    let o = out.to_str().unwrap();
+    let base = [
+        "run",
+        "cases/oc3_mooring.toml",
+        "--out",
+        o,
+        "--backend",
+        "cpu",
+        "--quiet",
+    ];
+    let with = |extra: &[&str]| vfmoor(&[&base[..], extra].concat());
+    let (code, _, err) = with(&["--set", "simulation.duration=2", "--set", "output.lines=all"]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(out.join("lines/line1.csv").is_file());
+    // A second run into it is refused, naming the folder, the option and the fix.
+    let (code, _, err) = with(&["--set", "simulation.duration=1"]);
+    assert_eq!(code, Some(1));
+    assert!(
+        err.contains("`--out`") && err.contains("--force") && err.contains("summary.json"),
+        "{err}"
+    );
+    // --force replaces the run: nothing of the first one (its line files) is left.
+    let (code, _, err) = with(&["--set", "simulation.duration=1", "--force"]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(!out.join("lines").exists());
+    assert_eq!(summary(&out)["run"]["simulated_seconds"], 1.0);
+    // --force does not empty a folder that is not a run's.
+    let other = tmp.path().join("notes");
+    std::fs::create_dir(&other).unwrap();
+    std::fs::write(other.join("mine.txt"), "keep").unwrap();
+    let (code, _, err) = vfmoor(&[
+        "run",
+        "cases/oc3_mooring.toml",
+        "--out",
+        other.to_str().unwrap(),
+        "--force",
+    ]);
+    assert_eq!(code, Some(1));
+    assert!(err.contains("not a run's folder"), "{err}");
+    assert!(other.join("mine.txt").is_file());
+}
+
+#[test]
+fn ctrl_c_ends_the_run_as_interrupted_with_its_outputs_so_far() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("r");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_vfmoor"))
+        .args([
+            "run",
+            "cases/oc3_mooring.toml",
+            "--out",
+            out.to_str().unwrap(),
+            "--backend",
+            "cpu",
+        ])
+        .args(["--set", "simulation.duration=1e6"])
+        .current_dir(root())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Wait for rows, then send SIGINT as Ctrl-C does.
+    let csv = out.join("timeseries.csv");
+    let t0 = std::time::Instant::now();
+    while std::fs::read_to_string(&csv).map_or(0, |s| s.lines().count()) < 100 {
+        assert!(t0.elapsed().as_secs() < 120, "no rows written");
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    let killed = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(killed.success());
+    let res = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&res.stderr);
+    assert_eq!(res.status.code(), Some(130), "{err}");
+    assert!(err.contains("interrupted at t ="), "{err}");
+    let s = summary(&out);
+    assert_eq!(s["run"]["status"], "interrupted");
+    let reached = s["run"]["simulated_seconds"].as_f64().unwrap();
+    let (_, rows) = read_csv(&csv);
+    let last = rows.last().unwrap()[0];
+    // The CSV ends at the last output row (every 0.1 s) up to the time reached, each row whole.
+    println!("interrupted at {reached} s, last row {last} s, {} rows", rows.len());
+    assert!(
+        last <= reached + 1e-9 && reached - last < 0.1 + 1e-9,
+        "{last} {reached}"
+    );
+    assert!(rows.iter().all(|r| r.len() == rows[0].len()));
+    assert!(reached < 1e6);
+}
+
+#[test]
+fn the_console_statistics_follow_stats_from_and_quiet_prints_nothing() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = |n: &str| tmp.path().join(n).to_str().unwrap().to_string();
+    let a = dir("a");
+    let (code, out, err) = vfmoor(&[
+        "run",
+        "cases/oc3_mooring.toml",
+        "--out",
+        &a,
+        "--stats-from",
+        "50",
+        "--backend",
+        "cpu",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    // The printed minimum is the steady one of summary.json (t >= 50 s), not the start-up's.
+    let s = summary(std::path::Path::new(&a));
+    let steady = s["steady"]["FairTen1"]["min"].as_f64().unwrap();
+    let full = s["channels"]["FairTen1"]["min"].as_f64().unwrap();
+    assert!(out.contains("from t = 50 s"), "{out}");
+    assert!(out.contains(&format!("FairTen1: min {:.1} kN", steady / 1e3)), "{out}");
+    assert!(
+        (steady - full).abs() > 1e3,
+        "the start-up minimum differs: {steady} {full}"
+    );
+    // A window after the end is said, and the statistics are the whole record's.
+    let b = dir("b");
+    let (code, out, err) = vfmoor(
+        &["run", "cases/oc3_mooring.toml", "--out", &b, "--stats-from", "50"]
+            .iter()
+            .chain(&["--set", "simulation.duration=10", "--backend", "cpu"])
+            .copied()
+            .collect::<Vec<_>>(),
+    );
+    assert_eq!(code, Some(0), "{err}");
+    assert!(err.contains("warning: --stats-from 50 s is after the end"), "{err}");
+    assert!(out.contains("no output row at or after --stats-from 50 s"), "{out}");
+    // --quiet: nothing on stdout, no notes on stderr.
+    let c = dir("c");
+    let (code, out, err) = vfmoor(&[
+        "run",
+        "tests/data/moordyn_oc3_N30.dat",
+        "--out",
+        &c,
+        "--quiet",
+        "--set",
+        "simulation.duration=1",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(out.is_empty(), "{out}");
+    assert!(!err.contains("note:") && !err.contains("backend auto"), "{err}");
+}
+
+#[test]
+fn a_run_that_cannot_start_leaves_no_folder() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("r");
+    // f32 asked of the CPU path is refused when the backend is chosen, after the statics: the
+    // folder is made only once the run starts, so neither failure leaves one behind.
+    let (code, _, err) = vfmoor(&[
+        "run",
+        "cases/oc3_mooring.toml",
+        "--out",
+        out.to_str().unwrap(),
+        "--backend",
+        "cpu",
+        "--precision",
+        "f32",
+    ]);
+    assert_eq!(code, Some(1));
+    assert!(err.contains("simulation.precision"), "{err}");
+    assert!(!out.exists(), "{err}");
+}
