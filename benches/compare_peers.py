@@ -35,7 +35,7 @@ times (default 3), best stepping time kept:
   exact position and the analytic velocity and acceleration of the sinusoid. The coupled vector
   holds every line-bound point (fixed points too, held at their positions); the host drives the
   blocks ``model.host_dofs()`` names. FairTen<n> = ``model.channel("FairTen<n>")``.
-* vfmoor: ``target/release/vfmoor run DECK --out TMP --stats-from 50 --backend cpu --quiet
+* vfmoor: ``target/release/vfmoor run DECK --out TMP --stats-from 50 --backend cpu --quiet --force
   --set simulation.duration=200 --set simulation.dt=0.01 --set motion.kind=sinusoid
   --set motion.surge.amplitude=5 --set motion.surge.period=10``, reading the deck itself. Its
   stepping time is summary.json ``run.wall_seconds`` (real-time factor ``run.real_time_factor``),
@@ -404,7 +404,7 @@ def run_worker(py, kind, deck, workdir, tag):
 def run_vfmoor(binary, deck, workdir, tag):
     outdir = Path(workdir) / f"vfmoor_{tag}"
     base = [str(binary), "run", str(deck), "--out", str(outdir), "--stats-from",
-            f"{STEADY_FROM_S:g}", "--backend", "cpu", "--quiet",
+            f"{STEADY_FROM_S:g}", "--backend", "cpu", "--quiet", "--force",
             "--set", f"simulation.duration={T_SIM_S:g}", "--set", f"simulation.dt={DT_COUPLING_S:g}",
             "--set", "motion.kind=sinusoid", "--set", f"motion.surge.amplitude={AMPLITUDE_M:g}",
             "--set", f"motion.surge.period={PERIOD_S:g}"]

@@ -46,11 +46,11 @@ pub enum Error {
     PlatformSingular { realization: usize, time: f64 },
 
     /// Reading or writing a file failed.
-    #[error("{path}: {source}")]
+    #[error("{path}: {cause}")]
     Io {
         path: String,
-        #[source]
-        source: std::io::Error,
+        /// Not marked as the source: the message holds it already, and a chain would repeat it.
+        cause: std::io::Error,
     },
 
     /// The GPU backend could not start or failed.
@@ -80,7 +80,7 @@ impl Error {
     pub fn io(path: impl AsRef<Path>, source: std::io::Error) -> Error {
         Error::Io {
             path: path.as_ref().display().to_string(),
-            source,
+            cause: source,
         }
     }
 }

@@ -18,34 +18,48 @@ struct Cli {
     cmd: Cmd,
 }
 
+/// The case a command reads, and its overrides.
+#[derive(clap::Args)]
+struct Input {
+    /// Case file: TOML, or a MoorDyn input deck (v1 or v2, told by its content).
+    case: PathBuf,
+    /// Override a case key by its dotted path, e.g. `--set simulation.duration=60` (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    sets: Vec<String>,
+}
+
+impl Input {
+    /// The case, its notes said on stderr.
+    fn load(&self) -> Result<Case> {
+        Ok(Case::load_noted(&self.case, &self.sets)?)
+    }
+}
+
 #[derive(Subcommand)]
 enum Cmd {
     /// Validate a case and print what it resolves to: nodes, masses, wet weight, the stable mooring
     /// step with the term that limits it, and the step that will be used.
     Check {
-        /// Case file: TOML, or a MoorDyn input deck (v1 or v2, told by its content).
-        case: PathBuf,
-        /// Override a case key: `--set simulation.duration=60` (repeatable).
-        #[arg(long = "set", value_name = "KEY=VALUE")]
-        sets: Vec<String>,
+        #[command(flatten)]
+        input: Input,
     },
     /// Solve the static equilibrium with the platform at an offset and print per line the fairlead
     /// force, tension, H, V, anchor tension and laid length, and the total 6-DOF load on the
     /// platform reference point.
     Statics {
-        case: PathBuf,
+        #[command(flatten)]
+        input: Input,
         /// Platform offset surge,sway,heave [m],roll,pitch,yaw [deg]; negative values as `--offset=-1,0,0,0,0,0`.
         #[arg(long, value_name = "S,S,H,R,P,Y", allow_hyphen_values = true)]
         offset: Option<String>,
         /// Print JSON instead of a table.
         #[arg(long)]
         json: bool,
-        #[arg(long = "set", value_name = "KEY=VALUE")]
-        sets: Vec<String>,
     },
     /// The mooring's 6x6 stiffness at a pose, by central differences of static equilibria.
     Stiffness {
-        case: PathBuf,
+        #[command(flatten)]
+        input: Input,
         /// Platform pose surge,sway,heave [m],roll,pitch,yaw [deg] (default: the motion at t = 0).
         #[arg(long, value_name = "S,S,H,R,P,Y", allow_hyphen_values = true)]
         offset: Option<String>,
@@ -58,12 +72,11 @@ enum Cmd {
         /// Print JSON instead of a table.
         #[arg(long)]
         json: bool,
-        #[arg(long = "set", value_name = "KEY=VALUE")]
-        sets: Vec<String>,
     },
     /// The offset curve: fairlead tensions and the restoring force against a horizontal offset.
     Offsets {
-        case: PathBuf,
+        #[command(flatten)]
+        input: Input,
         /// Offsets [m]: FROM:TO:STEP or a comma-separated list.
         #[arg(long, default_value = "-20:20:2", allow_hyphen_values = true)]
         surge: String,
@@ -76,12 +89,16 @@ enum Cmd {
         /// Print JSON instead of a table.
         #[arg(long)]
         json: bool,
-        #[arg(long = "set", value_name = "KEY=VALUE")]
-        sets: Vec<String>,
+    },
+    /// List the channels `run` writes for a case (timeseries.csv's columns), with units.
+    Channels {
+        #[command(flatten)]
+        input: Input,
     },
     /// Run the case in time and write DIR/timeseries.csv (streamed) and DIR/summary.json.
     Run {
-        case: PathBuf,
+        #[command(flatten)]
+        input: Input,
         /// Output folder (created if missing).
         #[arg(long)]
         out: PathBuf,
@@ -95,8 +112,6 @@ enum Cmd {
         /// GPU precision, f32 or f64. Default: the case's `simulation.precision`.
         #[arg(long)]
         precision: Option<Precision>,
-        #[arg(long = "set", value_name = "KEY=VALUE")]
-        sets: Vec<String>,
         /// No progress, notes or summary (warnings and errors still show).
         #[arg(long)]
         quiet: bool,
@@ -114,7 +129,8 @@ enum Cmd {
     /// DIR/plots/*.png. Each finished realization is kept in DIR/realizations/, so a killed run
     /// continues with --resume.
     Ensemble {
-        case: PathBuf,
+        #[command(flatten)]
+        input: Input,
         /// Number of realizations.
         #[arg(long)]
         realizations: usize,
@@ -144,8 +160,6 @@ enum Cmd {
         /// another's lines (default 2).
         #[arg(long)]
         groups: Option<usize>,
-        #[arg(long = "set", value_name = "KEY=VALUE")]
-        sets: Vec<String>,
         /// No progress bar.
         #[arg(long)]
         quiet: bool,
@@ -232,6 +246,7 @@ enum Cmd {
         /// host and the GPU overlap between groups).
         #[arg(long, default_value = "2", value_delimiter = ',')]
         groups: Vec<usize>,
+        /// Override a case key by its dotted path, e.g. `--set simulation.duration=60` (repeatable).
         #[arg(long = "set", value_name = "KEY=VALUE")]
         sets: Vec<String>,
     },
@@ -244,11 +259,6 @@ fn main() {
         let interrupted = matches!(e.downcast_ref(), Some(vfmoor::Error::Interrupted { .. }));
         std::process::exit(if interrupted { 130 } else { 1 });
     }
-}
-
-/// Loads a case and says its notes (what it asks for that is used differently) on stderr.
-fn load_case(path: &std::path::Path, sets: &[String]) -> Result<Case> {
-    Ok(Case::load_noted(path, sets)?)
 }
 
 /// The pose of `--offset`, else the motion's at t = 0 [m, deg].
@@ -272,61 +282,51 @@ fn print_json_or<T: serde::Serialize>(json: bool, value: &T, text: impl FnOnce()
 fn real_main() -> Result<()> {
     let cli = Cli::parse();
     match cli.cmd {
-        Cmd::Check { case, sets } => {
-            let c = load_case(&case, &sets)?;
-            print!("{}", vfmoor::case::describe(&c));
-        }
-        Cmd::Statics {
-            case,
-            offset,
-            json,
-            sets,
-        } => {
-            let c = load_case(&case, &sets)?;
+        Cmd::Check { input } => print!("{}", vfmoor::case::describe(&input.load()?)),
+        Cmd::Channels { input } => print!("{}", vfmoor::drive::outputs::channel_table(&input.load()?)),
+        Cmd::Statics { input, offset, json } => {
+            let c = input.load()?;
             let dofs = pose_dofs(&c, offset)?;
             let st = vfmoor::statics::solve(&c.system, &Pose::from_dofs_deg(dofs), &c.water, &c.statics)?;
             print_json_or(json, &st, || vfmoor::statics::describe(&st))?;
         }
         Cmd::Stiffness {
-            case,
+            input,
             offset,
             step_m,
             step_deg,
             json,
-            sets,
         } => {
-            let c = load_case(&case, &sets)?;
+            let c = input.load()?;
             let dofs = pose_dofs(&c, offset)?;
             let k = vfmoor::statics::stiffness(&c.system, dofs, &c.water, &c.statics, step_m, step_deg)?;
             print_json_or(json, &k, || vfmoor::statics::describe_stiffness(&k))?;
         }
         Cmd::Offsets {
-            case,
+            input,
             surge,
             direction,
             png,
             json,
-            sets,
         } => {
-            let c = load_case(&case, &sets)?;
+            let c = input.load()?;
             let text = vfmoor::drive::offsets::offsets(&c, &surge, direction, png.as_deref(), json);
             print!("{}", text.map_err(anyhow::Error::msg)?);
         }
         Cmd::Run {
-            case,
+            input,
             out,
             stats_from,
             backend,
             precision,
-            sets,
             quiet,
             moordyn_out,
             force,
         } => {
             let c = if quiet {
-                Case::load(&case, &sets)?
+                Case::load(&input.case, &input.sets)?
             } else {
-                load_case(&case, &sets)?
+                input.load()?
             };
             vfmoor::drive::interrupt::install();
             let opts = RunOptions {
@@ -341,11 +341,11 @@ fn real_main() -> Result<()> {
             };
             let rep = run(&c, &opts)?;
             if !quiet {
-                print!("{}", rep.console(&case));
+                print!("{}", rep.console(&input.case));
             }
         }
         Cmd::Ensemble {
-            case,
+            input,
             realizations,
             first,
             out,
@@ -355,7 +355,6 @@ fn real_main() -> Result<()> {
             resume,
             batch,
             groups,
-            sets,
             quiet,
         } => {
             let opts = vfmoor::ensemble::EnsembleOptions {
@@ -368,7 +367,7 @@ fn real_main() -> Result<()> {
                 groups,
                 ..vfmoor::ensemble::EnsembleOptions::new(out.clone(), first, realizations)
             };
-            let doc = vfmoor::ensemble::run(&case, &sets, &opts)?;
+            let doc = vfmoor::ensemble::run(&input.case, &input.sets, &opts)?;
             print!("{}", doc.console_summary(&out));
         }
         Cmd::Convert { deck, out } => {
@@ -444,7 +443,7 @@ fn real_main() -> Result<()> {
                 }
                 return Ok(());
             }
-            let c = load_case(&case, &sets)?;
+            let c = Case::load_noted(&case, &sets)?;
             let threads = if threads.is_empty() {
                 let all = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1);
                 if all > 1 {

@@ -118,6 +118,9 @@ pub fn plot_against(
             }
         }
     }
+    if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
+    }
     let height = 60 + 260 * channels.len() as u32;
     let root = BitMapBackend::new(out, (1100, height)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| plot_err(out, e))?;

@@ -72,7 +72,7 @@ fn run_refuses_a_folder_with_files_and_force_replaces_a_runs_outputs() {
 fn ctrl_c_ends_the_run_as_interrupted_with_its_outputs_so_far() {
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().join("r");
-    let mut child = Command::new(env!("CARGO_BIN_EXE_vfmoor"))
+    let child = Command::new(env!("CARGO_BIN_EXE_vfmoor"))
         .args([
             "run",
             "cases/oc3_mooring.toml",
@@ -191,4 +191,107 @@ fn a_run_that_cannot_start_leaves_no_folder() {
     assert_eq!(code, Some(1));
     assert!(err.contains("simulation.precision"), "{err}");
     assert!(!out.exists(), "{err}");
+}
+
+#[test]
+fn messages_name_the_key_the_set_and_the_unit() {
+    // A missing motion table names `motion.file` and the path tried, once.
+    let (code, _, err) = vfmoor(&[
+        "check",
+        "cases/oc3_statics.toml",
+        "--set",
+        "motion.kind=table",
+        "--set",
+        "motion.file=my/nomotion.csv",
+    ]);
+    assert_eq!(code, Some(1));
+    assert!(
+        err.contains("`motion.file`") && err.contains("cases/my/nomotion.csv"),
+        "{err}"
+    );
+    assert_eq!(err.matches("No such file").count(), 1, "{err}");
+    // A bad value that a --set gave names that --set.
+    let (code, _, err) = vfmoor(&["check", "cases/oc3_mooring.toml", "--set", "simulation.duration=-1"]);
+    assert_eq!(code, Some(1));
+    assert!(
+        err.contains("`--set simulation.duration=-1`") && err.contains("`simulation.duration`"),
+        "{err}"
+    );
+    // ... also for a key inside an array of tables.
+    let (_, _, err) = vfmoor(&["check", "cases/oc3_mooring.toml", "--set", "lines.0.segments=0"]);
+    assert!(err.contains("--set lines.0.segments=0"), "{err}");
+    // `check` writes the strain measure as the case file does; `statics` gives the platform load
+    // in the table's kN, and no negative zero.
+    let (_, out, _) = vfmoor(&["check", "cases/oc3_mooring.toml"]);
+    assert!(out.contains("strain engineering"), "{out}");
+    let (_, out, _) = vfmoor(&["statics", "cases/oc3_mooring.toml"]);
+    assert!(out.contains("Fz -1607.826 kN") && !out.contains("-0.000"), "{out}");
+}
+
+#[test]
+fn channels_lists_what_run_writes_with_units() {
+    let (code, out, err) = vfmoor(&["channels", "cases/oc3_hywind.toml", "--set", "output.lines=[2]"]);
+    assert_eq!(code, Some(0), "{err}");
+    // Every listed channel is a column of the run's timeseries.csv, in order, and nothing else.
+    let listed: Vec<&str> = out
+        .lines()
+        .filter(|l| l.starts_with("| ") && !l.starts_with("| channel") && !l.starts_with("| ---"))
+        .map(|l| l.split('|').nth(1).unwrap().trim())
+        .collect();
+    let tmp = tempfile::tempdir().unwrap();
+    let o = tmp.path().join("r");
+    let (code, _, err) = vfmoor(&[
+        "run",
+        "cases/oc3_hywind.toml",
+        "--out",
+        o.to_str().unwrap(),
+        "--quiet",
+        "--backend",
+        "cpu",
+        "--set",
+        "output.lines=[2]",
+        "--set",
+        "simulation.duration=0.2",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    let (head, _) = read_csv(&o.join("timeseries.csv"));
+    assert_eq!(listed, head[1..].iter().map(String::as_str).collect::<Vec<_>>());
+    for (ch, unit) in [
+        ("FairTen1", "N"),
+        ("PtfmPitch", "deg"),
+        ("PtfmSurge", "m"),
+        ("RotSpeed", "rpm"),
+        ("TdArc2", "m"),
+    ] {
+        assert!(out.contains(&format!("| {ch} | {unit} |")), "{ch}: {out}");
+    }
+}
+
+#[test]
+fn plot_makes_its_folder() {
+    let tmp = tempfile::tempdir().unwrap();
+    let r = tmp.path().join("r");
+    let (code, _, err) = vfmoor(&[
+        "run",
+        "cases/oc3_mooring.toml",
+        "--out",
+        r.to_str().unwrap(),
+        "--quiet",
+        "--set",
+        "simulation.duration=2",
+        "--backend",
+        "cpu",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    let png = tmp.path().join("new/deeper/p.png");
+    let (code, _, err) = vfmoor(&[
+        "plot",
+        r.to_str().unwrap(),
+        "--channels",
+        "FairTen1",
+        "--out",
+        png.to_str().unwrap(),
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(std::fs::metadata(&png).unwrap().len() > 1000);
 }

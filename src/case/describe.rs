@@ -113,8 +113,10 @@ pub fn describe(c: &Case) -> String {
         );
         let _ = writeln!(
             s,
-            "    axial damping BA {:.4e} N s, internal damping xi {} 1/s, strain {:?}",
-            p.ba, p.xi, p.strain
+            "    axial damping BA {:.4e} N s, internal damping xi {} 1/s, strain {}",
+            p.ba,
+            p.xi,
+            format!("{:?}", p.strain).to_lowercase()
         );
         let friction = if b.seabed_friction.is_finite() {
             format!(", seabed friction {:.3} ms", 1e3 * b.seabed_friction)

@@ -53,14 +53,16 @@ impl Case {
         if !deck::is_deck(text) {
             let mut table = parse_toml(text, path)?;
             apply_sets(&mut table, sets)?;
-            return validate::validate(typed(table, path)?, path);
+            return typed(table, path)
+                .and_then(|spec| validate::validate(spec, path))
+                .map_err(|e| blame_sets(e, sets));
         }
         let tr = deck::translate(text, path)?;
         let mut table = tr.table();
         apply_sets(&mut table, sets)?;
         let mut case = typed(table, path)
             .and_then(|spec| validate::validate(spec, path))
-            .map_err(|e| tr.locate(e))?;
+            .map_err(|e| blame_sets(tr.locate(e), sets))?;
         let mut notes = deck_notes(&tr, &case, path, sets);
         notes.append(&mut case.notes);
         case.notes = notes;
@@ -119,6 +121,39 @@ fn parse_toml(text: &str, path: &Path) -> Result<toml::Table, Error> {
             "correct the TOML syntax at that place",
         )
     })
+}
+
+/// An error of a key that a `--set` gave names that `--set` beside the file.
+fn blame_sets(e: Error, sets: &[String]) -> Error {
+    let Error::Input {
+        file,
+        key,
+        problem,
+        fix,
+    } = e
+    else {
+        return e;
+    };
+    let norm = |k: &str| k.replace('[', ".").replace(']', "");
+    let key_n = norm(&key);
+    let by = sets.iter().find(|s| {
+        let k = norm(s.split('=').next().unwrap_or("").trim());
+        !k.is_empty() && (key_n == k || key_n.starts_with(&format!("{k}.")) || k.starts_with(&format!("{key_n}.")))
+    });
+    match by {
+        Some(s) => Error::Input {
+            file: format!("{file} (as `--set {s}` makes it)"),
+            key,
+            problem,
+            fix,
+        },
+        None => Error::Input {
+            file,
+            key,
+            problem,
+            fix,
+        },
+    }
 }
 
 fn apply_sets(table: &mut toml::Table, sets: &[String]) -> Result<(), Error> {

@@ -59,7 +59,15 @@ pub fn resolve_motion(spec: &CaseFile, file: &Path) -> Result<Motion, Error> {
                 )
             })?;
             let path = file.parent().unwrap_or(Path::new(".")).join(rel);
-            read_motion_table(&path)
+            read_motion_table(&path).map_err(|e| match e {
+                Error::Io { cause, .. } => Error::input(
+                    file,
+                    "motion.file",
+                    format!("= \"{rel}\": cannot read {}: {cause}", path.display()),
+                    "give the motion table's path relative to the case file (columns time,surge,...,yaw)",
+                ),
+                e => e,
+            })
         }
         other => Err(Error::input(
             file,

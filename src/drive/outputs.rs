@@ -48,7 +48,7 @@ fn unit(name: &str, col: Column) -> &'static str {
             if u.contains("TEN")
                 || u.starts_with("FAIRF")
                 || u.contains("THRUST")
-                || (u.starts_with("POINT") && u.contains('F'))
+                || (u.starts_with("POINT") && u.len() > 2 && u[u.len() - 2..].starts_with('F'))
             {
                 "N"
             } else if ["PTFMROLL", "PTFMPITCH", "PTFMYAW"].contains(&u.as_str()) {
@@ -257,5 +257,70 @@ impl MdOut {
             .write_all(self.text.as_bytes())
             .and_then(|_| self.file.flush())
             .map_err(|e| Error::io(&self.path, e))
+    }
+}
+
+/// What `vfmoor channels` prints: the columns of the case's `timeseries.csv`, each with its unit
+/// and meaning.
+pub fn channel_table(case: &Case) -> String {
+    use super::channels::Layout;
+    let layout = match case.coupled {
+        Some(_) => Layout::coupled(&case.system),
+        None => Layout::prescribed(&case.system, !case.sea.components.is_empty()),
+    };
+    let mut names = layout.names().to_vec();
+    for &l in &case.output.lines {
+        names.extend(["TdArc", "TdX", "TdY"].iter().map(|c| format!("{c}{}", l + 1)));
+    }
+    let mut s = format!(
+        "timeseries.csv of {}: time [s], then {} channels\n| channel | unit | meaning |\n| --- | --- | --- |\n",
+        case.path.display(),
+        names.len()
+    );
+    for n in &names {
+        let _ = writeln!(s, "| {n} | {} | {} |", unit(n, Column::Series(0)), meaning(n));
+    }
+    s
+}
+
+/// One line on a channel, by its name.
+fn meaning(name: &str) -> String {
+    let num = |p: &str| name.strip_prefix(p).map(str::to_string);
+    if let Some(n) = num("FairTen") {
+        return format!("line {n}: magnitude of its net force on its end-B node (the fairlead)");
+    }
+    if let Some(n) = num("AnchTen") {
+        return format!("line {n}: axial force of its end-A element");
+    }
+    for (p, what) in [("FairFx", "x"), ("FairFy", "y"), ("FairFz", "z")] {
+        if let Some(n) = num(p) {
+            return format!("line {n}: {what} of its pull on end B, global");
+        }
+    }
+    for (p, what) in [
+        ("TdArc", "arc length from end A of the touchdown node"),
+        ("TdX", "x of the touchdown node"),
+        ("TdY", "y of the touchdown node"),
+    ] {
+        if let Some(n) = num(p) {
+            return format!("line {n}: {what} (NaN off the seabed)");
+        }
+    }
+    if let Some(rest) = name.strip_prefix("Point") {
+        let (p, c) = rest.split_at(rest.len() - 2);
+        let what = if c.starts_with('P') {
+            "position"
+        } else {
+            "net force of its lines"
+        };
+        return format!("point {p}: {what}, {}", &c[1..]);
+    }
+    match name {
+        "PtfmSurge" | "PtfmSway" | "PtfmHeave" => "platform reference point offset".into(),
+        "PtfmRoll" | "PtfmPitch" | "PtfmYaw" => "platform rotation".into(),
+        "WaveElev" => "free-surface elevation at the origin".into(),
+        "RotThrust" => "rotor thrust".into(),
+        "RotSpeed" => "rotor speed".into(),
+        _ => String::new(),
     }
 }

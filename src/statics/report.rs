@@ -74,7 +74,13 @@ pub fn describe(st: &Statics) -> String {
         );
     }
     let p = st.platform_load;
-    let _ = writeln!(s, "platform load (global, about the reference point): Fx {:.1} N, Fy {:.1} N, Fz {:.1} N, Mx {:.1} N m, My {:.1} N m, Mz {:.1} N m", p[0], p[1], p[2], p[3], p[4], p[5]);
+    // In kN and kN m like the table, with no "-0.000" for a load that is zero to the digits shown.
+    let k = |v: f64| if (v / 1e3).abs() < 5e-4 { 0.0 } else { v / 1e3 };
+    let _ = writeln!(
+        s,
+        "platform load (global, about the reference point): Fx {:.3} kN, Fy {:.3} kN, Fz {:.3} kN, Mx {:.3} kN m, My {:.3} kN m, Mz {:.3} kN m",
+        k(p[0]), k(p[1]), k(p[2]), k(p[3]), k(p[4]), k(p[5])
+    );
     s
 }
 /// The mooring's 6x6 stiffness at a pose: minus the change of the load on the platform per unit
