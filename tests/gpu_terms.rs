@@ -43,6 +43,7 @@ fn oc3_line() -> LineParams {
         ca_tangential: 0.2,
         plausibility_check: true,
         nominal_diameter: None,
+        mbl: None,
     };
     let g = LineGeometry {
         ends: [

@@ -88,6 +88,9 @@ pub struct EnsembleDoc {
     pub plan: Plan,
     #[serde(flatten)]
     pub statistics: Statistics,
+    /// The design check of each line with an MBL (`[design]`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub design: Vec<super::design::DesignResult>,
     /// The plots written, relative to the output folder.
     pub plots: Vec<String>,
     pub run: EnsembleRun,
@@ -121,21 +124,68 @@ impl EnsembleDoc {
                 h.mean, h.realizations
             );
         }
-        for (name, m) in st.maxima.iter().filter(|(n, _)| n.starts_with("FairTen")) {
-            let (mpm, p90) = match &m.gumbel {
-                GumbelFits::Fitted { max_likelihood: g, .. } => (g.most_probable_maximum, g.p90),
-                GumbelFits::NoFit { .. } => (f64::NAN, f64::NAN),
-            };
-            let d = st.fatigue.get(name).map_or(f64::NAN, |f| f.mean_damage_per_hour);
-            let _ = writeln!(
+        let windows = ((doc.plan.duration - doc.plan.stats_from) / st.window_seconds + 1e-9).floor();
+        let _ = writeln!(
             text,
-                "  {name}: {} maxima, mean {:.1} kN; Gumbel (ML) most probable {:.1} kN, p90 {:.1} kN; damage {:.3e} per hour",
+            "  maxima: one per {} s window from t = {} s ({windows} a realization)",
+            st.window_seconds, doc.plan.stats_from
+        );
+        // The fewest maxima of a fit (channels without one are said on their line).
+        let mut few = usize::MAX;
+        for (name, m) in st.maxima.iter().filter(|(n, _)| n.starts_with("FairTen")) {
+            if matches!(m.gumbel, GumbelFits::Fitted { .. }) {
+                few = few.min(m.samples);
+            }
+            let d = st.fatigue.get(name).map_or(f64::NAN, |f| f.mean_damage_per_hour);
+            let fit = match &m.gumbel {
+                GumbelFits::Fitted { max_likelihood: g, .. } => format!(
+                    "Gumbel (ML) most probable {:.1} kN, p90 {:.1} kN",
+                    g.most_probable_maximum / 1e3,
+                    g.p90 / 1e3
+                ),
+                GumbelFits::NoFit { note } => format!("no Gumbel fit ({})", note.trim_end_matches(": no fit")),
+            };
+            let _ = writeln!(
+                text,
+                "  {name}: {} maxima, mean {:.1} kN; {fit}; damage {d:.3e} per hour",
                 m.samples,
                 m.mean / 1e3,
-                mpm / 1e3,
-                p90 / 1e3,
-                d
             );
+        }
+        if few < 10 {
+            let _ = writeln!(
+                text,
+                "  warning: only {few} maxima enter each Gumbel fit (fewer than 10): its most probable maximum is \
+                 uncertain; run more realizations or give a shorter ensemble.window"
+            );
+        }
+        if let (Some(p), false) = (&doc.plan.design, doc.design.is_empty()) {
+            let _ = writeln!(
+                text,
+                "  design check, {}: T_d = {} T_mean + {} (T_max - T_mean) against {} MBL, T_max the most probable \
+                 maximum of a {} s window (p90 in brackets):",
+                p.source, p.gamma_mean, p.gamma_dynamic, p.capacity_factor, st.window_seconds
+            );
+            for r in &doc.design {
+                let _ = writeln!(
+                    text,
+                    "    line {}: T_mean {:.1} kN, T_max {:.1} kN, T_d {:.1} kN, capacity {:.1} kN: utilization {:.3} ({:.3})",
+                    r.line,
+                    r.mean_tension / 1e3,
+                    r.most_probable_maximum / 1e3,
+                    r.design_tension / 1e3,
+                    r.capacity / 1e3,
+                    r.utilization,
+                    r.utilization_p90
+                );
+            }
+            if st.window_seconds < 3.0 * 3600.0 - 1e-6 {
+                let _ = writeln!(
+                    text,
+                    "    note: DNV-OS-E301 takes the most probable maximum of a 3-hour storm; these windows are {} s",
+                    st.window_seconds
+                );
+            }
         }
         let _ = writeln!(
             text,
@@ -167,9 +217,16 @@ pub fn write_outputs(dir: &Path, plan: &Plan, records: &[Record], run: EnsembleR
         v.into_iter().find(|p| p.join("timeseries.csv").exists())
     });
     let plots = plots::write_all(dir, records, plan.fatigue.range_bin, series.as_deref())?;
+    let statistics = summary::statistics(records, plan.window, plan.hs_target, plan.fatigue.hours_per_year);
+    let design = plan
+        .design
+        .as_ref()
+        .map(|d| super::design::check(d, records, &statistics.maxima, plan.window))
+        .unwrap_or_default();
     let doc = EnsembleDoc {
         plan: plan.clone(),
-        statistics: summary::statistics(records, plan.window, plan.hs_target, plan.fatigue.hours_per_year),
+        statistics,
+        design,
         plots: plots
             .iter()
             .map(|p| p.strip_prefix(dir).unwrap_or(p).display().to_string())

@@ -3,7 +3,7 @@
 //! - [`plan`]: what fixes the realizations, and realization i's seed, inputs and sea;
 //! - [`run`]: `vfmoor ensemble`; [`runner`]: realizations on the CPU cores or in GPU batches;
 //! - [`record`]: one realization's streaming statistics and the record it leaves;
-//! - [`summary`]: the statistics across records; [`doc`]: `ensemble.json` and the outputs made
+//! - [`summary`]: the statistics across records; [`design`]: the lines' design check; [`doc`]: `ensemble.json` and the outputs made
 //!   from the records; [`merge`]: shards into one; [`files`]: where things go; [`plots`].
 //!
 //! Every finished realization leaves `DIR/realizations/r000017.json` (written atomically); the
@@ -11,6 +11,7 @@
 //! and `merge` of shards gives what one run gives. Realizations are built batch by batch (one at
 //! a time per core on the CPU), never all at once.
 
+pub mod design;
 pub mod doc;
 pub mod files;
 pub mod merge;

@@ -67,6 +67,9 @@ pub struct Plan {
     /// Realizations first..first + count - 1.
     pub first: usize,
     pub count: usize,
+    /// The design check (`[design]`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub design: Option<super::design::DesignPlan>,
 }
 
 impl Plan {
@@ -177,6 +180,7 @@ impl Ensemble {
             nominal_diameter_sources: sources,
             first: 0,
             count: 0,
+            design: super::design::plan(spec, &base.system, path)?,
         };
         let curves = diameters
             .iter()

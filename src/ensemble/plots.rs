@@ -59,7 +59,11 @@ pub fn write_all(dir: &Path, records: &[Record], range_bin: f64, series: Option<
     let Some((ch, maxima)) = governing_tension(records) else {
         return Ok(out);
     };
-    if maxima.len() >= 2 {
+    // Maxima that (nearly) all agree, as a regular sea's do, have no distribution to draw.
+    let (lo, hi) = maxima
+        .iter()
+        .fold((f64::MAX, f64::MIN), |(a, b), &v| (a.min(v), b.max(v)));
+    if maxima.len() >= 2 && hi - lo > 1e-6 * hi.abs().max(1.0) {
         let p = pd.join("maxima_histogram.png");
         histogram_of_maxima(&ch, &maxima, &p)?;
         out.push(p);

@@ -109,6 +109,9 @@ pub struct LineType {
     /// else from the mass per length (studless chain).
     #[serde(default)]
     pub nominal_diameter: Option<f64>,
+    /// Minimum breaking strength [N], for the design check of ensembles (`[design]`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mbl: Option<f64>,
 }
 
 fn default_true() -> bool {

@@ -230,6 +230,7 @@ mod tests {
             ca_tangential: 0.0,
             plausibility_check: true,
             nominal_diameter: None,
+            mbl: None,
         };
         let g = LineGeometry {
             ends: [

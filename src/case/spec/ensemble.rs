@@ -82,3 +82,32 @@ fn default_range_bin() -> f64 {
 fn default_hours_per_year() -> f64 {
     8766.0
 }
+
+/// `[design]`: the ultimate-limit-state check of each line in an ensemble: the design tension
+/// `gamma_mean T_mean + gamma_dynamic (T_max - T_mean)` against the capacity `0.95 MBL`, with
+/// `T_max` the most probable maximum of the Gumbel fit (and, as well, its 90 % value).
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct DesignSpec {
+    /// The standard whose partial safety factors apply: "DNV-OS-E301" (default; edition July
+    /// 2018, Ch. 2 Sec. 2, dynamic analysis) or "custom" (then both factors are required).
+    #[serde(default = "default_standard")]
+    pub standard: String,
+    /// DNV-OS-E301's consequence class, 1 (default: gamma_mean 1.10, gamma_dynamic 1.50) or 2
+    /// (1.40, 2.10).
+    #[serde(default = "default_class")]
+    pub consequence_class: u8,
+    /// Partial safety factor on the mean tension; default: the standard's.
+    #[serde(default)]
+    pub gamma_mean: Option<f64>,
+    /// Partial safety factor on the dynamic tension; default: the standard's.
+    #[serde(default)]
+    pub gamma_dynamic: Option<f64>,
+}
+
+fn default_standard() -> String {
+    "DNV-OS-E301".into()
+}
+fn default_class() -> u8 {
+    1
+}

@@ -12,7 +12,7 @@ mod floating;
 mod network;
 mod output;
 
-pub use ensemble::{EnsembleSpec, FatigueSpec, VarySpec};
+pub use ensemble::{DesignSpec, EnsembleSpec, FatigueSpec, VarySpec};
 pub use floating::{BodySpec, InitialSpec, MorisonSpec, PlatformSpec, RotorSpec, WavesSpec, WindSpec};
 pub use network::{PointSpec, SectionSpec};
 pub use output::{ChannelPick, LineFormat, LineSelect, OutputSpec};
@@ -56,6 +56,9 @@ pub struct CaseFile {
     /// The T-N curve of the fatigue damage in ensembles.
     #[serde(default)]
     pub fatigue: FatigueSpec,
+    /// The design check of ensembles (absent: none).
+    #[serde(default)]
+    pub design: Option<DesignSpec>,
     /// Line shapes, VTK and MoorDyn-style output of `vfmoor run`.
     #[serde(default)]
     pub output: OutputSpec,
