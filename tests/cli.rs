@@ -136,7 +136,6 @@ fn run_writes_streamed_csv_and_summary_with_overrides() {
         "lines.0.segments=20",
         "--set",
         "motion.surge.amplitude=2",
-        "--quiet",
     ]);
     assert!(ok, "{err}");
     assert!(stdout.contains("timeseries.csv"), "{stdout}");
@@ -191,7 +190,7 @@ fn bad_input_exits_non_zero_with_one_message() {
     let (ok, _, err) = vfmoor(&["check", "cases/oc3_mooring.toml", "--set", "lines.0.segments=0"]);
     assert!(!ok);
     assert!(
-        err.starts_with("error: cases/oc3_mooring.toml: `lines[0].segments`"),
+        err.starts_with("error: cases/oc3_mooring.toml (as `--set lines.0.segments=0` makes it): `lines[0].segments`"),
         "{err}"
     );
     assert!(err.contains("fix:"));
