@@ -34,7 +34,7 @@ vfmoor crate (nothing in Cargo.toml, the library, the binary or the tests needs 
 
 Coupling velocity: by default (``--velocity secant``) the velocity passed to ``moordyn.Step`` is
 (x(t+dtC) - x(t)) / dtC, so MoorDyn moves each fairlead along the straight line between the
-coupling-step positions, as vfmoor does (method.md section 3); this reproduces
+coupling-step positions, as vfmoor does (docs/theory.md section 3); this reproduces
 tests/data/moordyn_case_b_fairten.csv to its rounding. With ``--velocity analytic``
 the prescribed path jumps by about A w^2 dtC^2 / 2 (1e-4 m) at each coupling step.
 """

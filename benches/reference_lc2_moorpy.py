@@ -24,7 +24,7 @@ What it does
    the fairleads attached to one free 6-DOF body at the origin; the body's mass m and centre of
    mass rCG from the bodies; its buoyancy rho g V0 at the metacentre z_M = C55_buoyancy / (rho g
    V0), so that the moment is -C55 sin(pitch); its waterplane area C33 / (rho g).
-5. The rotor thrust as the model defines it (method.md section 2, Eq. 37): T = 1/2 rho_a A U_r^2
+5. The rotor thrust as the model defines it (docs/theory.md section 2, Eq. 37): T = 1/2 rho_a A U_r^2
    C_T(U_r) along the shaft (the body x axis, rotating with the platform; the case ignores the
    shaft tilt), at the hub (-5, 0, 90) m in the body frame, with U_r = U cos(pitch) the steady
    wind along the shaft (no platform motion at equilibrium), C_T linear in the table. MoorPy takes

@@ -1,4 +1,4 @@
-// VFIFE axial internal force by fictitious reverse motion (method.md section 1, Eqs. 54-56) and the
+// VFIFE axial internal force by fictitious reverse motion (docs/theory.md section 1, Eqs. 54-56) and the
 // axial strain-rate damping BA. CPU twin: src/physics/internal_force.rs (same names, same inputs).
 
 // The GPU implements the engineering strain (sigma += E dl / l0) only: the logarithmic option needs

@@ -1,5 +1,5 @@
-// Water kinematics at the line nodes (method.md sections 1 and 5). CPU twin: src/kinematics.rs
-// and src/waves.rs. Airy components are summed once per coupling step for every node, with the
+// Water kinematics at the line nodes (docs/theory.md sections 1 and 5). CPU twin: src/kinematics.rs
+// and src/waves/mod.rs. Airy components are summed once per coupling step for every node, with the
 // node positions held (kinematics_pass), and the stepping kernels read the result per node.
 // SPIR-V has no 64-bit sin, cos or exp, so they are written out here for both precisions.
 

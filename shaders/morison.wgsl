@@ -1,4 +1,4 @@
-// Morison drag, added mass and fluid inertia on a line node (method.md section 1, Eqs. 61-67).
+// Morison drag, added mass and fluid inertia on a line node (docs/theory.md section 1, Eqs. 61-67).
 // CPU twin: src/physics/morison.rs. Each element gives half its force to each node, with the
 // relative velocity taken at the node and split along that element's axis.
 

@@ -1,4 +1,4 @@
-// Seabed contact with stick-slip Coulomb friction (method.md section 1, Eqs. 59-60). CPU twin:
+// Seabed contact with stick-slip Coulomb friction (docs/theory.md section 1, Eqs. 59-60). CPU twin:
 // src/physics/seabed.rs, which states the model. `gap` is the node's height above the seabed
 // (z - z_bot); `ext` its horizontal offset from its friction anchor.
 

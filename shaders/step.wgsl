@@ -1,5 +1,5 @@
 // Stepping kernels: all mooring substeps of one coupling step for every line of every realization
-// (method.md sections 1 and 3). CPU twin: src/line/kernel.rs. Two variants:
+// (docs/theory.md sections 1 and 3). CPU twin: src/line/kernel.rs. Two variants:
 //   step_wg:                one workgroup per line, the line held in workgroup memory for all k
 //                           substeps (lines of at most MAX_WG_NODES nodes), one dispatch;
 //   elements_pass/nodes_pass: one thread per element / node, two dispatches per substep.
@@ -7,7 +7,7 @@
 //
 // Positions are displacements from a per-node reference (refs); elements use the reference
 // element vector plus the difference of displacements, so f32 keeps millimetre steps of nodes
-// hundreds of metres out (gpu-notes.md). Node refs hold z relative to the seabed.
+// hundreds of metres out (docs/gpu.md). Node refs hold z relative to the seabed.
 
 @group(0) @binding(B_GLOBALS) var<uniform> globals: Globals;
 @group(0) @binding(B_COUNTS) var<uniform> counts: Counts;

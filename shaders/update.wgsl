@@ -1,4 +1,4 @@
-// Explicit central-difference update of a node (method.md section 1, Eqs. 69-71), in the increment
+// Explicit central-difference update of a node (docs/theory.md section 1, Eqs. 69-71), in the increment
 // form of the CPU twin src/physics/update.rs: returns x^{n+1} - x^n from d_prev = x^n - x^{n-1}:
 //   d = d_prev + M1^-1 (2 h^2 F - 2 xi h M d_prev),   M1 = (2 + xi h) M I + 2 Ma.
 

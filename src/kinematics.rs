@@ -1,4 +1,4 @@
-//! Water kinematics seen by the line nodes (method.md sections 1 and 5): velocity and acceleration of
+//! Water kinematics seen by the line nodes (docs/theory.md sections 1 and 5): velocity and acceleration of
 //! the water at a point. Still water and a uniform current now; waves implement the same trait.
 
 use crate::vec3::V3;

@@ -1,4 +1,4 @@
-//! Platform pose and prescribed motion of the platform reference point (method.md section 2 for the
+//! Platform pose and prescribed motion of the platform reference point (docs/theory.md section 2 for the
 //! Cardan angles; T_gb is [`crate::platform::kinematics::t_gb`]).
 
 use crate::platform::kinematics::t_gb;

@@ -121,8 +121,97 @@ pub fn plot_against(
     if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
     }
-    let height = 60 + 260 * channels.len() as u32;
-    let root = BitMapBackend::new(out, (1100, height)).into_drawing_area();
+    let size = (1100, 60 + 260 * channels.len() as u32);
+    if is_svg(out) {
+        panels(
+            SVGBackend::new(out, size).into_drawing_area(),
+            runs,
+            channels,
+            from,
+            title,
+            x_desc,
+            out,
+        )
+    } else {
+        panels(
+            BitMapBackend::new(out, size).into_drawing_area(),
+            runs,
+            channels,
+            from,
+            title,
+            x_desc,
+            out,
+        )
+    }
+}
+
+/// Whether `out` names an SVG file (else PNG).
+pub(crate) fn is_svg(out: &Path) -> bool {
+    out.extension().is_some_and(|e| e.eq_ignore_ascii_case("svg"))
+}
+
+/// A tick label: at most 6 significant digits, no trailing zeros, no "-0".
+pub(crate) fn tidy(v: f64) -> String {
+    if v == 0.0 || v.abs() < 1e-12 {
+        return "0".into();
+    }
+    let digits = (5 - v.abs().log10().floor() as i32).clamp(0, 12) as usize;
+    let s = format!("{v:.digits$}");
+    let s = if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    };
+    if s == "-0" {
+        "0".into()
+    } else {
+        s
+    }
+}
+
+/// At most two points (the lowest and the highest, in time order) per `columns`-th of the time
+/// span: a long series drawn as its envelope, without the staircase of overdrawn pixels.
+pub(crate) fn decimate(pts: Vec<(f64, f64)>, columns: usize) -> Vec<(f64, f64)> {
+    if pts.len() <= 2 * columns || pts.len() < 2 {
+        return pts;
+    }
+    let (t0, t1) = (pts[0].0, pts[pts.len() - 1].0);
+    let w = (t1 - t0) / columns as f64;
+    let mut out = Vec::with_capacity(2 * columns + 2);
+    let mut k = 0;
+    while k < pts.len() {
+        let col = (((pts[k].0 - t0) / w) as usize).min(columns - 1);
+        let mut end = k;
+        let (mut lo, mut hi) = (k, k);
+        while end < pts.len() && ((((pts[end].0 - t0) / w) as usize).min(columns - 1)) == col {
+            if pts[end].1 < pts[lo].1 {
+                lo = end;
+            }
+            if pts[end].1 > pts[hi].1 {
+                hi = end;
+            }
+            end += 1;
+        }
+        let (a, b) = if lo <= hi { (lo, hi) } else { (hi, lo) };
+        out.push(pts[a]);
+        if b != a {
+            out.push(pts[b]);
+        }
+        k = end;
+    }
+    out
+}
+
+/// Draws the panels of [`plot_against`] on `root`.
+fn panels<DB: DrawingBackend>(
+    root: DrawingArea<DB, plotters::coord::Shift>,
+    runs: &[Run],
+    channels: &[String],
+    from: f64,
+    title: &str,
+    x_desc: &str,
+    out: &Path,
+) -> Result<(), Error> {
     root.fill(&WHITE).map_err(|e| plot_err(out, e))?;
     let (top, body) = root.split_vertically(40);
     top.titled(title, ("sans-serif", 22)).map_err(|e| plot_err(out, e))?;
@@ -133,14 +222,13 @@ pub fn plot_against(
             .map(|r| {
                 let i = r.header.iter().position(|h| h == ch).unwrap_or(0);
                 let scale = if in_kn(ch) { 1e-3 } else { 1.0 };
-                (
-                    r.label.clone(),
-                    r.rows
-                        .iter()
-                        .filter(|row| row[0] >= from)
-                        .map(|row| (row[0], row[i] * scale))
-                        .collect(),
-                )
+                let pts = r
+                    .rows
+                    .iter()
+                    .filter(|row| row[0] >= from)
+                    .map(|row| (row[0], row[i] * scale))
+                    .collect();
+                (r.label.clone(), decimate(pts, 1000))
             })
             .collect();
         let pts = series.iter().flat_map(|s| s.1.iter());
@@ -151,7 +239,19 @@ pub fn plot_against(
         if t0 >= t1 {
             continue;
         }
-        let pad = ((y1 - y0) * 0.08).max(1e-9);
+        // A constant channel gets a range around its value, not one of round-off.
+        let span = y1 - y0;
+        let pad = if span <= 1e-9 * y0.abs().max(y1.abs()).max(1e-6) {
+            (0.05 * y0.abs()).max(1.0)
+        } else {
+            0.08 * span
+        };
+        // Room above the curves for the legend of several runs.
+        let room = if runs.len() > 1 {
+            0.12 * (span + 2.0 * pad) * runs.len() as f64
+        } else {
+            0.0
+        };
         let unit = if in_kn(ch) {
             "kN"
         } else if ch.starts_with("PtfmR") || ch.starts_with("PtfmP") || ch.starts_with("PtfmY") {
@@ -163,14 +263,17 @@ pub fn plot_against(
         };
         let mut chart = ChartBuilder::on(panel)
             .margin(12)
+            .margin_right(40)
             .x_label_area_size(36)
             .y_label_area_size(70)
-            .build_cartesian_2d(t0..t1, (y0 - pad)..(y1 + pad))
+            .build_cartesian_2d(t0..t1, (y0 - pad)..(y1 + pad + room))
             .map_err(|e| plot_err(out, e))?;
         chart
             .configure_mesh()
             .x_desc(x_desc)
             .y_desc(format!("{ch} [{unit}]"))
+            .x_label_formatter(&|v| tidy(*v))
+            .y_label_formatter(&|v| tidy(*v))
             .label_style(("sans-serif", 14))
             .draw()
             .map_err(|e| plot_err(out, e))?;
@@ -178,7 +281,7 @@ pub fn plot_against(
             labelled_line(&mut chart, pts, COLOURS[k % COLOURS.len()], &label, out)?;
         }
         if runs.len() > 1 {
-            legend(&mut chart, SeriesLabelPosition::MiddleRight, out)?;
+            legend(&mut chart, SeriesLabelPosition::UpperRight, out)?;
         }
     }
     root.present().map_err(|e| plot_err(out, e))?;
@@ -244,4 +347,41 @@ pub fn plot_range(rows: &[[f64; 7]], title: &str, out: &Path) -> Result<(), Erro
         "arc length from end A [m]",
         out,
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tick_labels_are_tidy() {
+        for (v, want) in [
+            (0.0, "0"),
+            (-1e-17, "0"),
+            (100.0, "100"),
+            (2.5, "2.5"),
+            (-0.125, "-0.125"),
+            (1946.8, "1946.8"),
+            (1e-3, "0.001"),
+        ] {
+            assert_eq!(tidy(v), want, "{v}");
+        }
+    }
+
+    #[test]
+    fn decimation_keeps_every_columns_extremes_in_time_order() {
+        let pts: Vec<(f64, f64)> = (0..100_000)
+            .map(|i| (i as f64 * 0.01, (i as f64 * 0.37).sin()))
+            .collect();
+        let d = decimate(pts.clone(), 500);
+        assert!(d.len() <= 1000 && d.len() >= 500);
+        assert!(d.windows(2).all(|w| w[0].0 < w[1].0));
+        let (lo, hi) = pts
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.1), b.max(p.1)));
+        let (dlo, dhi) = d
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.1), b.max(p.1)));
+        assert_eq!((lo, hi), (dlo, dhi));
+    }
 }

@@ -1,7 +1,7 @@
 //! A small 3-vector for the per-node hot loops.
 //!
 //! The line kernels touch a handful of 3-vectors per node per step; a `Copy` struct with inlined
-//! operators keeps them in registers and reads like the equations in method.md section 1.
+//! operators keeps them in registers and reads like the equations in docs/theory.md section 1.
 
 use std::ops::{Add, AddAssign, Div, Mul, Neg, Sub, SubAssign};
 

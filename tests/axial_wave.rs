@@ -1,5 +1,5 @@
 //! A taut line in vacuum without gravity, both ends fixed, started from its first axial mode shape,
-//! oscillates at the discrete chain's first axial frequency (issue 2 asked for 1 %; measured
+//! oscillates at the discrete chain's first axial frequency (required: 1 %; measured
 //! 7.8e-6, the central difference's own period error (w h)^2 / 24 and the interpolated zero
 //! crossings; tolerance 2.4e-5, 3x). Closed form for
 //! N - 1 free equal masses M = m l0 between N equal springs k = EA / l0 with fixed ends:

@@ -1,4 +1,4 @@
-//! Every error a user can cause names the file, the key and a fix (issue 2, "Bad input").
+//! Every error a user can cause names the file, the key and a fix.
 
 mod common;
 use common::*;

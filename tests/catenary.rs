@@ -4,7 +4,7 @@
 //!
 //! The reference is exact (bisection to round-off), so the differences are the discretisation of
 //! the line: the touchdown falls between nodes on slack lines, which costs an error that shrinks
-//! with more segments. Issue 2 asked for 0.2 % on H and V at the fairlead; each setup now has its
+//! with more segments. The requirement was 0.2 % on H and V at the fairlead; each setup now has its
 //! own tolerances, 3x its measured errors (printed, and quoted in the README).
 
 mod common;
@@ -171,7 +171,7 @@ fn shallow_water_line_with_half_on_the_seabed() {
         mass: 77.7066,
         ea: 384.243e6,
     };
-    // Measured: H 0.0709 %, V 0.0356 %. H stays at issue 2's 0.2 % (3x would loosen it).
+    // Measured: H 0.0709 %, V 0.0356 %. H stays at the required 0.2 % (3x would loosen it).
     let (_, _, laid) = check(&s, 2e-3, 1.1e-3);
     assert!(laid > 0.35 && laid < 0.65, "laid fraction {laid}");
 }

@@ -24,7 +24,7 @@ fn check_prints_the_stable_step_and_its_limiting_term() {
     assert!(ok, "{err}");
     println!("{out}");
     // The structure of what `check` prints, not its numbers: the bounds themselves are checked
-    // against the method note (src/line/stability.rs) and shown sharp by running the scheme at
+    // against docs/theory.md (src/line/stability.rs) and shown sharp by running the scheme at
     // and around them (tests/stability.rs). Each line prints its three bounds, the smallest, and
     // the term that sets it; for OC3 that is the seabed contact.
     let number_before = |text: &str, unit: &str| -> f64 {
@@ -60,7 +60,7 @@ fn check_prints_the_stable_step_and_its_limiting_term() {
             "{l}"
         );
     }
-    // The wet weight against the published 698.094 N/m (method.md section 1; MoorPy 698.0945),
+    // The wet weight against the published 698.094 N/m (docs/theory.md section 1; MoorPy 698.0945),
     // printed to 3 decimals: the published number's own precision.
     let w = number_before(&out[..out.find("N/m").unwrap() + 3], "N/m");
     assert!((w - 698.094).abs() < 1.5e-3, "{w}");
@@ -246,7 +246,7 @@ fn motion_table_reproduces_the_sinusoid() {
     // the same tensions. The table's samples fall on the coupling steps (dt = 0.01 s), where the
     // line backend takes the fairlead positions, so the interpolation error vanishes and what is
     // left is round-off of the tabulated times: measured 0 N; tolerance 1e-3 N (round-off of a
-    // 1 MN tension is 1e-9 N per operation; issue 2 had 0.1 % of the static tension, 911 N).
+    // 1 MN tension is 1e-9 N per operation; the requirement was 0.1 % of the static tension, 911 N).
     let dir = tempfile::tempdir().unwrap();
     let mut table = String::from("time,surge,sway,heave,roll,pitch,yaw\n");
     for i in 0..=2000 {
@@ -402,7 +402,7 @@ fn unconverged_statics_are_said_for_coupled_runs_and_ensembles_too() {
 fn stiffness_prints_the_6x6_that_matches_moorpy() {
     // `vfmoor stiffness` of OC3 (cases/oc3_statics.toml, undisplaced, 2 m and 2 deg steps)
     // against MoorPy's analytic 6x6 (tests/data/moorpy_static.json). Measured as in
-    // tests/oc3_statics.rs: diagonal within 0.30 %, K15 0.32 %; here the issue's bounds, 1 % on
+    // tests/oc3_statics.rs: diagonal within 0.30 %, K15 0.32 %; here the required bounds, 1 % on
     // the diagonal and 2 % off it, on the table's printed digits, and the JSON to the same.
     let (ok, table, err) = vfmoor(&["stiffness", "cases/oc3_statics.toml"]);
     assert!(ok, "{err}");

@@ -268,7 +268,7 @@ fn channels_lists_what_run_writes_with_units() {
 }
 
 #[test]
-fn plot_makes_its_folder() {
+fn plot_makes_its_folder_and_writes_svg() {
     let tmp = tempfile::tempdir().unwrap();
     let r = tmp.path().join("r");
     let (code, _, err) = vfmoor(&[
@@ -294,4 +294,26 @@ fn plot_makes_its_folder() {
     ]);
     assert_eq!(code, Some(0), "{err}");
     assert!(std::fs::metadata(&png).unwrap().len() > 1000);
+    // An .svg name gives SVG, its text a vector drawing with the channel named.
+    let svg = tmp.path().join("svg/p.svg");
+    let (code, _, err) = vfmoor(&[
+        "plot",
+        r.to_str().unwrap(),
+        "--channels",
+        "FairTen1,PtfmSway",
+        "--out",
+        svg.to_str().unwrap(),
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(
+        text.starts_with("<svg") && text.contains("FairTen1 [kN]"),
+        "{}",
+        &text[..200.min(text.len())]
+    );
+    // PtfmSway is 0 throughout: its ticks read 0 and never -0.
+    assert!(
+        !text.contains(">-0<") && !text.contains(">-0.0<"),
+        "a constant channel's ticks"
+    );
 }

@@ -1,4 +1,4 @@
-//! The coupled OC3-Hywind model (issue 4): still-water equilibrium, free-decay periods against the
+//! The coupled OC3-Hywind model: still-water equilibrium, free-decay periods against the
 //! published OC3 natural frequencies, the rotor's gyroscopic yaw, and the LC2 mean offset against
 //! the static equilibrium under the same thrust. All on the CPU mooring backend.
 
@@ -65,7 +65,7 @@ fn cycles(t: &[f64], y: &[f64]) -> (Vec<f64>, Vec<f64>) {
 fn mass_properties_match_the_published_system() {
     let c = case("oc3_hywind.toml", &[]);
     let mp = &c.coupled.as_ref().unwrap().model.mass;
-    // Published numbers, Jonkman (2010), NREL/TP-500-47535 (restated in method.md section 4): the
+    // Published numbers, Jonkman (2010), NREL/TP-500-47535 (restated in docs/theory.md section 4): the
     // whole system is 8,066,048 kg (rotor-nacelle assembly 350,000 + tower 249,718 + platform
     // with ballast 7,466,330 kg) with its centre of mass "near 78 m" below the SWL. The mass is
     // published to the kilogram: tolerance 0.5 kg (measured 0). The centre of mass is published to
@@ -172,7 +172,7 @@ fn still_water_equilibrium() {
 
 #[test]
 fn free_decay_periods_match_oc3() {
-    // Reference: the published full-system natural frequencies (method.md section 4, FAST
+    // Reference: the published full-system natural frequencies (docs/theory.md section 4, FAST
     // eigenanalysis of OC3 phase IV): surge 0.008 Hz (125 s), heave 0.0324 Hz (30.9 s), pitch
     // 0.034 Hz (29.2 s), yaw 0.121 Hz (8.26 s). FAST models the hydrodynamics by potential flow,
     // this model by Morison strips, so a difference of about 1 % is the peer's model, not an
@@ -419,8 +419,8 @@ fn lc2_mean_offset_is_the_static_equilibrium_under_the_mean_thrust() {
     //   drift downwave: +0.232 m (+1.7 %) in surge, +0.5 % in pitch (README, "Wave kinematics at
     //   the strips").
     // So the mean is compared with MoorPy under the run's own mean thrust (`thrust_sweep`), and
-    // what is left is that drift. Surge: downwave and within the issue's 3 % (measured +1.7 %; the
-    // drift is a model effect, not an error, so 3x of it would only loosen the issue's bound).
+    // what is left is that drift. Surge: downwave and within the required 3 % (measured +1.7 %; the
+    // drift is a model effect, not an error, so 3x of it would only loosen the required bound).
     // Pitch: measured +0.53 %, tolerance 1.6 % (3x).
     let (surge, pitch, s_eq, p_eq) = lc2_with_the_wave("undisplaced");
     assert!(surge > s_eq && surge - s_eq < 0.03 * s_eq, "surge {surge} vs {s_eq}");
@@ -431,7 +431,7 @@ fn lc2_mean_offset_is_the_static_equilibrium_under_the_mean_thrust() {
 fn lc2_displaced_wave_kinematics_add_a_mean_drift() {
     // Kinematics at the displaced strips keep the displacement times the kinematics' gradient, a
     // second-order load with a mean (README, "Wave kinematics at the strips"): against MoorPy's
-    // equilibrium under the run's own mean thrust the surge moves downwave beyond the issue's 3 %
+    // equilibrium under the run's own mean thrust the surge moves downwave beyond the required 3 %
     // (measured +6.2 %, pitch +2.2 %). This is why they are not the default.
     let (surge, pitch, s_eq, p_eq) = lc2_with_the_wave("displaced");
     assert!(surge - s_eq > 0.03 * s_eq);
@@ -611,7 +611,7 @@ fn lc1_against_the_frequency_domain(kin: &str) {
 #[test]
 fn lc3_coupling_choices_stay_close_to_the_reference_scheme() {
     // LC3 over 100 s against the method's reference scheme (dt = 0.01 s, fairleads on the straight
-    // line, kinematics where the nodes are: method.md section 3). The shipped case takes
+    // line, kinematics where the nodes are: docs/theory.md section 3). The shipped case takes
     // dt = 0.05 s with the parabolic fairlead path and the kinematics at the nodes' static
     // positions (README, Speed). The parabola must take out most of the coupling error of the
     // straight line at 0.05 s (RMS of FairTen1 below half of it, and below 170 N, 3x the

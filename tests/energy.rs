@@ -1,6 +1,6 @@
 //! Energy: in vacuum with all damping off, a slack line hanging between two fixed ends, pushed
 //! sideways and released, keeps its total energy (kinetic + gravity + elastic) over 100 swing
-//! periods (issue 2 asked for 0.5 %). The deviation is taken of the energy the push put in (total
+//! periods (required: 0.5 %). The deviation is taken of the energy the push put in (total
 //! minus the static equilibrium's), which is far stricter than of the total. Measured 1.19e-7 of
 //! it over 130 swings (the symplectic scheme's bounded energy oscillation with the centred
 //! kinetic energy); tolerance 4e-7 (3x).

@@ -34,7 +34,7 @@ fn one_realization_of(case: &Path, dir: &Path, extra: &[&str]) -> vfmoor::ensemb
 #[test]
 fn damage_does_not_depend_on_output_dt() {
     // LC3 (coupling step 0.05 s) with output every 0.1 s and every 0.05 s: the rainflow count runs
-    // on every coupling step, so the damage is the same to round-off. The issue asks for 1 %.
+    // on every coupling step, so the damage is the same to round-off. The requirement is 1 %.
     let tmp = tempfile::tempdir().unwrap();
     let a = one_realization(&tmp.path().join("a"), &["simulation.output_dt=0.1"]);
     let b = one_realization(&tmp.path().join("b"), &["simulation.output_dt=0.05"]);

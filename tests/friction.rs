@@ -38,7 +38,7 @@ fn friction_does_not_make_case_b_chatter() {
     // Case (b) sampled every 10 ms, without friction and with mu = 1: the second-difference RMS
     // of each anchor tension (after the first 20 s) stays within 2x of the frictionless run's.
     // Measured: AnchTen1 473 N (frictionless 2721 N), AnchTen2 and 3 54.3 N (47.8 N): 1.14x. The
-    // bound is the issue's: friction must not add chatter (the smoothed tanh law that came before
+    // bound is the requirement: friction must not add chatter (the smoothed tanh law that came before
     // gave 9.0 kN on AnchTen2, 190x).
     let tmp = tempfile::tempdir().unwrap();
     let sets = ["simulation.output_dt=0.01", "simulation.duration=100"];

@@ -1,4 +1,4 @@
-//! Whole runs on the GPU against the CPU path and against themselves (issue 3): OC3 case (b),
+//! Whole runs on the GPU against the CPU path and against themselves: OC3 case (b),
 //! batches of realizations with different motions, lines of different types and segment counts in
 //! one batch, both stepping kernels, chunked batches, and the non-finite flag.
 

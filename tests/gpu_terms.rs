@@ -2,12 +2,12 @@
 //! elements, nodes above, on and below the seabed, vertical elements. The reference is the CPU
 //! twin (f64); differences are relative to the term's scale in the batch.
 //!
-//! Tolerances, per term (issue 3 asked for f64 1e-12 and f32 1e-5; the measurements on lavapipe,
+//! Tolerances, per term (required: f64 1e-12 and f32 1e-5; the measurements on lavapipe,
 //! printed, are far below). f64: 3x the measured, but not below 1e-14 (about 50 ulps): under that
 //! the difference is round-off of the device's own sequence of operations, which differs between
 //! devices. f32: 5x the measured on lavapipe (3x plus a margin for other hardware, whose f32
 //! division, square root and fused multiply-adds round differently from llvmpipe's), not below
-//! 5e-7 (8 f32 ulps) and not above the issue's 1e-5 (where 5x would loosen it, it stays).
+//! 5e-7 (8 f32 ulps) and not above the required 1e-5 (where 5x would loosen it, it stays).
 
 mod common;
 use common::*;
@@ -154,7 +154,7 @@ fn internal_force_matches_cpu() {
         }
         println!("internal force {prec}: state length worst {state_worst:.3e} relative");
         // Measured: unit vector f64 0, f32 1.3e-7; tension + damping f64 0, f32 2.1e-6 (the
-        // issue's 1e-5 stays: 5x would loosen it).
+        // required 1e-5 stays: 5x would loosen it).
         check("internal force: unit vector", prec, &ce, &ge, tol(prec, 1e-14, 7e-7));
         check(
             "internal force: tension + damping",
@@ -362,7 +362,7 @@ fn wave_kinematics_match_cpu() {
         }
         println!("kinematics {prec}: sin/cos worst {trig_worst:.3e}, exp worst {exp_worst:.3e} relative");
         // Sums of 200 components: measured velocity f64 1.5e-13, f32 3.6e-6; acceleration f64
-        // 1.9e-13, f32 8.3e-6 (the issue's 1e-5 stays for f32: 5x would loosen it).
+        // 1.9e-13, f32 8.3e-6 (the required 1e-5 stays for f32: 5x would loosen it).
         check("kinematics: velocity", prec, &cu, &gu, tol(prec, 5e-13, 1e-5));
         check("kinematics: acceleration", prec, &ca, &ga, tol(prec, 6e-13, 1e-5));
         // The surface elevation, the same sum without depth profiles (whose decay the velocity

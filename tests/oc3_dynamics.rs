@@ -6,7 +6,7 @@
 //! Both codes discretise the same line the same way (30 segments, MoorDyn's BA, kbot, cbot and
 //! coefficients), so their difference is the two time integrations (MoorDyn's RK2 at 1 ms, this
 //! central difference at 3.333 ms) and MoorDyn's CSV rounding (0.01 N): measured at most 0.44 kN
-//! on a statistic and an RMS of 1.09 kN (0.16 % of MoorDyn's std). The 3 % (or 18 kN) and
+//! on a statistic and an RMS of 1.09 kN (0.16 % of MoorDyn's std). The required 3 % (or 18 kN) and
 //! 5 % were 40 to 200 times that; the tolerances below are 3x the measured, per line and
 //! statistic.
 

@@ -2,7 +2,7 @@
 //! moorpy_offset_curve.csv, copied from the project's validation data). MoorPy's continuous
 //! catenary is exact to round-off (moorpy_static.json checks it against an independent catenary
 //! to 2e-16); the differences are this solver's 30-segment discretisation, with the touchdown
-//! between nodes. Issue 2 asked for 0.3 % to 2 %; the measured errors are 10 to 50 times smaller,
+//! between nodes. The requirement was 0.3 % to 2 %; the measured errors are 10 to 50 times smaller,
 //! and the tolerances below are 3x them.
 
 mod common;
@@ -37,7 +37,7 @@ fn undisplaced_state_matches_moorpy() {
         );
         assert!(l.converged);
         // Tension: measured 0.0444 %, tolerance 0.14 % (3x). Laid length: measured 0.31 m short
-        // (the touchdown interpolated between nodes 30 m apart), tolerance 1 m (3x; issue 2 had
+        // (the touchdown interpolated between nodes 30 m apart), tolerance 1 m (3x; the requirement was
         // one segment, 30.07 m).
         assert!(rel(l.fairlead_tension, t_ref) < 1.4e-3);
         assert!((l.laid_length - laid_ref).abs() < 1.0, "laid {} m", l.laid_length);
@@ -140,8 +140,8 @@ fn offset_curve_matches_moorpy() {
         for (li, &c) in c_t.iter().enumerate() {
             let e = rel(row.fairlead_tensions[li], v[c]);
             worst = worst.max(e);
-            // Every line's fairlead tension: measured worst 0.0739 %, tolerance 0.22 % (3x; issue
-            // 2 had 0.5 %).
+            // Every line's fairlead tension: measured worst 0.0739 %, tolerance 0.22 % (3x; the
+            // requirement was 0.5 %).
             assert!(
                 e < 2.2e-3,
                 "surge {} m, line {}: {:.1} vs {:.1} N",

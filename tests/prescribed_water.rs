@@ -61,8 +61,8 @@ fn against(ours: &[f64], peer: &[f64]) -> ([f64; 4], f64) {
 #[test]
 fn a_chain_in_a_regular_wave_matches_moordyn() {
     // MoorDyn given the case's Airy wave at its nodes every coupling step (WaveKin 1; its own
-    // regular-wave option stretches the profile, which this model does not), t >= 60 s. The issue
-    // asks for 3 %. Measured: FairTen1 max/min/mean -0.010/-0.005/+0.003 %, std -0.33 %, RMS of
+    // regular-wave option stretches the profile, which this model does not), t >= 60 s. The requirement
+    // is 3 %. Measured: FairTen1 max/min/mean -0.010/-0.005/+0.003 %, std -0.33 %, RMS of
     // the difference 0.83 % of MoorDyn's std; AnchTen1 (MoorDyn's bottom-segment tension, as ours)
     // +0.026/+0.038/+0.006 %, std -0.12 %, RMS 0.89 %. Tolerances 3x: statistics 0.12 % (std
     // 1 %), RMS 2.7 %.

@@ -3,13 +3,13 @@
 //! bounded just below the bound that `vfmoor::line::stability::stable_step` predicts and blows up
 //! just above it, from a small perturbation of the nodes.
 //!
-//! The reference is the linear stability analysis of the central difference (method.md section 1,
+//! The reference is the linear stability analysis of the central difference (docs/theory.md section 1,
 //! "Stable time step"): `h < 2 (sqrt(1 + z^2) - z) / w`. For a taut line with both ends fixed the
 //! highest axial mode of the discrete chain is w_max sin(pi (N - 1) / (2 N)), with w_max = 2 c / l0
 //! the bound uses, so the true limit lies above the predicted one by 1 / sin(pi (N - 1) / (2 N))
 //! (1.0014 at N = 30): 0.99 x the bound must be stable and 1.01 x unstable. The seabed-contact
 //! mode is a single node on its spring, coupled to its neighbours only through the geometric
-//! stiffness T / l0 (0.3 % of kbot d l0 on the OC3 line), so it is nearly sharp too: method.md
+//! stiffness T / l0 (0.3 % of kbot d l0 on the OC3 line), so it is nearly sharp too: docs/theory.md
 //! measured OC3 stable at 6.0 ms and unstable at 6.2 ms against the 6.06 ms bound.
 
 mod common;
@@ -156,7 +156,7 @@ fn the_seabed_contact_bound_of_oc3_is_sharp() {
     // limit cycle instead of a blow-up. So the test watches the laid nodes' chatter
     // |z^{n+1} - 2 z^n + z^{n-1}| over the last 500 steps: below the bound it decays to
     // round-off (measured 2.1e-10 m at 6.0 ms, tolerance 1e-9 m), above it it persists at its
-    // start (measured 3.2e-4 m at 1.01 x, threshold 1e-5 m). Steps: 0.99 x the bound and method.md's stable 6.0 ms; 1.01 x and method.md's
+    // start (measured 3.2e-4 m at 1.01 x, threshold 1e-5 m). Steps: 0.99 x the bound and docs/theory.md's stable 6.0 ms; 1.01 x and docs/theory.md's
     // unstable 6.2 ms, against the predicted 6.056 ms.
     let case = case("oc3_mooring.toml", &[]);
     let p = &case.system.lines[0];

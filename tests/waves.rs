@@ -1,4 +1,4 @@
-//! JONSWAP records (issue 4): over a 3-hour record the elevation's Hs = 4 sqrt(m0) is the target's
+//! JONSWAP records: over a 3-hour record the elevation's Hs = 4 sqrt(m0) is the target's
 //! and the spectral peak is at Tp; the band-averaged periodogram follows the closed-form JONSWAP
 //! spectrum; the same seed gives the same series, another seed a different one.
 
@@ -57,7 +57,7 @@ fn three_hour_record_has_the_target_hs_and_peak() {
         // tolerance 1.2 % (3x). Tp: the peak of the periodogram smoothed over +-0.02 rad/s
         // wanders over the spectrum's flat top with the random placement of the components
         // (a statistical scatter): measured 9.91 to 10.37 s (up to +3.7 %); 3x would loosen the
-        // issue's 5 %, which stays.
+        // required 5 %, which stays.
         assert!((hs_rec - hs).abs() < 0.012 * hs);
         assert!((tp_rec - tp).abs() < 0.05 * tp);
     }

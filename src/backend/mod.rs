@@ -1,4 +1,4 @@
-//! The line-solver interface the drivers talk to (method.md section 3), the choices that select
+//! The line-solver interface the drivers talk to (docs/theory.md section 3), the choices that select
 //! and configure a backend, and the CPU implementation. The GPU implementation is [`crate::gpu`].
 
 pub mod cpu;
@@ -125,7 +125,7 @@ impl std::str::FromStr for BackendChoice {
 #[serde(rename_all = "lowercase")]
 pub enum FairleadPath {
     /// The straight line between its positions at t_n and t_{n+1}, at the secant velocity
-    /// (method.md section 3; default).
+    /// (docs/theory.md section 3; default).
     #[default]
     Straight,
     /// The parabola through its positions at t_{n-1}, t_n and t_{n+1}: its velocity does not jump

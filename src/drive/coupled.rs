@@ -1,4 +1,4 @@
-//! The coupled floating system (method.md section 3): per coupling step, (1) the platform advances
+//! The coupled floating system (docs/theory.md section 3): per coupling step, (1) the platform advances
 //! X^n -> X^{n+1} with the mooring loads of step n, (2) the fairlead positions at t_n and t_{n+1}
 //! follow from X^n and X^{n+1}, (3) the line backend runs its k substeps with each fairlead on its
 //! path between them, (4) the fairlead forces at t_{n+1} go back to the platform.

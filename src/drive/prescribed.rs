@@ -1,4 +1,4 @@
-//! The prescribed-motion driver (method.md section 3 with the platform motion given): per
+//! The prescribed-motion driver (docs/theory.md section 3 with the platform motion given): per
 //! coupling step the fairlead positions at t_n and t_{n+1} go to the line backend, which runs the
 //! k mooring substeps.
 

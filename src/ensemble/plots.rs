@@ -3,7 +3,7 @@
 //! rainflow range histogram.
 
 use super::record::Record;
-use crate::plot::{labelled_line, legend, plot, plot_err, read_run, register_font, COLOURS};
+use crate::plot::{labelled_line, legend, plot, plot_err, read_run, register_font, tidy, COLOURS};
 use crate::stats::gumbel::Gumbel;
 use crate::Error;
 use plotters::prelude::*;
@@ -114,6 +114,8 @@ fn histogram_of_maxima(ch: &str, x: &[f64], out: &Path) -> Result<(), Error> {
         .configure_mesh()
         .x_desc(format!("{ch} maximum [kN]"))
         .y_desc("probability density [1/kN]")
+        .x_label_formatter(&|v| tidy(*v))
+        .y_label_formatter(&|v| tidy(*v))
         .label_style(("sans-serif", 14))
         .draw()
         .map_err(|e| plot_err(out, e))?;
@@ -172,6 +174,8 @@ fn probability_plot(ch: &str, x: &[f64], out: &Path) -> Result<(), Error> {
         .configure_mesh()
         .x_desc("reduced variate -ln(-ln p)  (p = 0.9: 2.25, p = 0.99: 4.60)")
         .y_desc(format!("{ch} maximum [kN]"))
+        .x_label_formatter(&|v| tidy(*v))
+        .y_label_formatter(&|v| tidy(*v))
         .label_style(("sans-serif", 14))
         .draw()
         .map_err(|e| plot_err(out, e))?;
@@ -225,6 +229,8 @@ fn rainflow_histogram(ch: &str, records: &[Record], bin: f64, out: &Path) -> Res
         .configure_mesh()
         .x_desc("tension range [kN]")
         .y_desc("cycles per hour")
+        .x_label_formatter(&|v| tidy(*v))
+        .y_label_formatter(&|v| tidy(*v))
         .label_style(("sans-serif", 14))
         .draw()
         .map_err(|e| plot_err(out, e))?;

@@ -66,7 +66,7 @@ impl GpuContext {
     /// adapter only if `allow_software`. Requests `SHADER_F64` when the adapter has it.
     pub fn new(allow_software: bool) -> Result<GpuContext, Error> {
         // Mesa prints "XDG_RUNTIME_DIR is invalid" on every probe when it is unset (headless
-        // machines, CI); any writable folder silences it (gpu-notes.md).
+        // machines, CI); any writable folder silences it (docs/gpu.md).
         if std::env::var_os("XDG_RUNTIME_DIR").is_none() {
             std::env::set_var("XDG_RUNTIME_DIR", std::env::temp_dir());
         }

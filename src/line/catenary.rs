@@ -1,5 +1,5 @@
 //! Analytic elastic catenary with seabed contact and no seabed friction (the closed form of MAP++
-//! and MoorPy; method.md section 1): the initial shape for dynamic relaxation.
+//! and MoorPy; docs/theory.md section 1): the initial shape for dynamic relaxation.
 //!
 //! Unknowns are the horizontal tension H and the vertical fairlead tension V, solved by damped
 //! Newton iteration from the two geometric equations (horizontal span X, vertical span Z):

@@ -1,4 +1,4 @@
-//! The CPU stepping kernel of one line: all mooring substeps of one coupling step (method.md
+//! The CPU stepping kernel of one line: all mooring substeps of one coupling step (docs/theory.md
 //! sections 1 and 3). It composes the per-term functions of [`crate::physics`] exactly as the GPU
 //! stepping kernel composes their WGSL twins.
 //!

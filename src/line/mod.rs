@@ -1,5 +1,5 @@
 //! Mooring lines: parameters derived from the case, flat batched state, the CPU stepping kernel,
-//! the analytic catenary and the stable step (method.md section 1).
+//! the analytic catenary and the stable step (docs/theory.md section 1).
 //!
 //! Layout: every node of every line of every realization sits in one flat array, realization-major,
 //! then line, then node (anchor = node 0, fairlead = node N). Elements likewise. All realizations

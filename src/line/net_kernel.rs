@@ -1,5 +1,5 @@
 //! The CPU stepping kernel of a mooring network: all lines of one realization and the free points
-//! between them, substep by substep (GPU twin: `step_net` in shaders/network.wgsl).
+//! between them, substep by substep (GPU twin: `points_pass` in shaders/step.wgsl, with shaders/point.wgsl).
 //!
 //! Per substep: every line's interior nodes step as in [`crate::line::kernel`] (the same sweep);
 //! the ends that are not free take their prescribed positions (fixed, or on the fairlead path);

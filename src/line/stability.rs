@@ -1,4 +1,4 @@
-//! Stable mooring step of the explicit scheme (method.md section 1, "Stable time step").
+//! Stable mooring step of the explicit scheme (docs/theory.md section 1, "Stable time step").
 //!
 //! Undamped, the central difference is bounded by the highest axial mode, `h < 2 / w_max` with
 //! `w_max = 2 c / l0`, `c = sqrt(EA / m)`. A lagged-velocity damper of ratio z on a mode of
@@ -251,15 +251,15 @@ mod tests {
     }
 
     #[test]
-    fn oc3_bounds_match_method_note() {
-        // method.md section 1: l0 / c = 13.5 ms, BA -0.8 gives 6.5 ms, cbot gives 6.1 ms. A check
-        // of the method note's numbers, which it gives to two or three digits: the 0.05 ms is
+    fn oc3_bounds_match_the_theory() {
+        // docs/theory.md section 1: l0 / c = 13.5 ms, BA -0.8 gives 6.5 ms, cbot gives 6.1 ms. A check
+        // of docs/theory.md's numbers, which it gives to two or three digits: the 0.05 ms is
         // that rounding (measured 13.5241, 6.5000 and 6.0557 ms). That the bounds are sharp, not
         // only this formula's, is tests/stability.rs, which runs the scheme around them.
         let (p, sb) = oc3();
         let s = stable_step(&p, &sb);
         println!(
-            "bounds: axial wave {:.4} ms, with BA {:.4} ms, seabed contact {:.4} ms (method.md: 13.5, 6.5, 6.1 ms)",
+            "bounds: axial wave {:.4} ms, with BA {:.4} ms, seabed contact {:.4} ms (docs/theory.md: 13.5, 6.5, 6.1 ms)",
             s.axial_wave * 1e3,
             s.axial_damping * 1e3,
             s.seabed_contact * 1e3

@@ -6,7 +6,7 @@ use crate::vec3::V3;
 
 /// Node positions at steps n and n-1 and the incremental element state, for `realizations`
 /// copies of a [`MooringSystem`]. Velocities are not stored: the central-difference scheme uses the
-/// lagged velocity `(x^n - x^{n-1}) / h` (method.md section 1).
+/// lagged velocity `(x^n - x^{n-1}) / h` (docs/theory.md section 1).
 #[derive(Clone, Debug)]
 pub struct BatchState {
     pub realizations: usize,

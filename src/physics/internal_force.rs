@@ -1,4 +1,4 @@
-//! VFIFE axial internal force by fictitious reverse motion (method.md section 1, Eqs. 54-56) and the
+//! VFIFE axial internal force by fictitious reverse motion (docs/theory.md section 1, Eqs. 54-56) and the
 //! axial strain-rate damping BA (MoorDyn's convention). CPU twin of `shaders/internal_force.wgsl`.
 //!
 //! Over a path unit the element moves rigidly and deforms; reversing the rigid translation and
@@ -192,13 +192,13 @@ mod tests {
         let expected = EA * (1.1f64).ln();
         let linear = tension_total(11.0, l0, EA);
         println!(
-            "log strain: {last:.6e} vs EA ln 1.1 {expected:.6e} ({:.2e} relative); below the linear law by {:.6} (method.md: 4.7 %, the test's 0.0469)",
+            "log strain: {last:.6e} vs EA ln 1.1 {expected:.6e} ({:.2e} relative); below the linear law by {:.6} (docs/theory.md: 4.7 %, the test's 0.0469)",
             (last - expected).abs() / expected,
             (linear - last) / linear
         );
         // The sum's O(dl^2) error: measured 4.8e-6; 1e-5 stays (3x would loosen it).
         assert!((last - expected).abs() < 1e-5 * expected, "{last} vs {expected}");
-        // method.md: log strain is 4.7 % below the linear law at 10 % strain; exactly
+        // docs/theory.md: log strain is 4.7 % below the linear law at 10 % strain; exactly
         // 1 - ln(1.1) / 0.1 = 0.046898. Measured 0.046894; the test's 0.0469 is rounded to
         // +-5e-5, so the tolerance is 1e-4, set by that rounding (3x of the measured 6e-6
         // would be below it).
@@ -207,7 +207,7 @@ mod tests {
 
     #[test]
     fn moordyn_ba_convention() {
-        // method.md section 1: -0.8 for the OC3 line at 30 segments gives 4.157e6 N s
+        // docs/theory.md section 1: -0.8 for the OC3 line at 30 segments gives 4.157e6 N s
         // (moordyn_case_b_summary.json: 4157224.62 N s).
         let ba = resolve_axial_damping(-0.8, 902.2 / 30.0, EA, 77.7066);
         println!(

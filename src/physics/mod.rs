@@ -1,5 +1,5 @@
 //! Line physics, one term per file, each the CPU (f64) twin of the WGSL function of the same name
-//! in the `shaders/` file of the same name (method.md section 1); `tests/gpu_terms.rs` compares the
+//! in the `shaders/` file of the same name (docs/theory.md section 1); `tests/gpu_terms.rs` compares the
 //! two. The terms are pure functions of the node and element state so that the stepping kernel
 //! ([`crate::line::kernel`]), the statics and the tests share one definition.
 
@@ -25,7 +25,7 @@ mod tests {
 
     #[test]
     fn oc3_wet_weight() {
-        // method.md sections 1 and 4: 698.094 N/m published (6 significant digits); MoorPy
+        // docs/theory.md sections 1 and 4: 698.094 N/m published (6 significant digits); MoorPy
         // computes 698.094536915375 from the same inputs (moorpy_static.json).
         let w = wet_weight_per_length(77.7066, 0.09, 1025.0, 9.80665);
         println!(

@@ -1,4 +1,4 @@
-//! Morison hydrodynamics on a line node (method.md section 1, Eqs. 61-67): drag on the relative
+//! Morison hydrodynamics on a line node (docs/theory.md section 1, Eqs. 61-67): drag on the relative
 //! velocity, the 3x3 added mass and the fluid inertia. CPU twin of `shaders/morison.wgsl`.
 //!
 //! Each element gives half of its force to each of its two nodes, with the relative velocity taken

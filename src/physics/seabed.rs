@@ -1,4 +1,4 @@
-//! Seabed contact with stick-slip Coulomb friction (method.md section 1, Eqs. 59-60). CPU twin of
+//! Seabed contact with stick-slip Coulomb friction (docs/theory.md section 1, Eqs. 59-60). CPU twin of
 //! `shaders/seabed.wgsl`.
 //!
 //! Normal: stiffness and damping per unit contact area (MoorDyn's kbot [Pa/m] and cbot [Pa s/m])

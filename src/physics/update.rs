@@ -1,4 +1,4 @@
-//! Explicit central-difference update of a node (method.md section 1, Eqs. 69-71). CPU twin of
+//! Explicit central-difference update of a node (docs/theory.md section 1, Eqs. 69-71). CPU twin of
 //! `shaders/update.wgsl`.
 //!
 //! Eq. 71, `x+ = M1^-1 (2 h^2 F + M2 x - M3 x-)`, is evaluated in an algebraically identical

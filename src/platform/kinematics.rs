@@ -1,4 +1,4 @@
-//! Rigid-body kinematics of the platform (method.md section 2): Cardan angles, the rotation T_gb,
+//! Rigid-body kinematics of the platform (docs/theory.md section 2): Cardan angles, the rotation T_gb,
 //! the angular-velocity map L and its rate, and the rotor gyroscopic moment.
 
 use nalgebra::{Matrix3, Vector3};

@@ -1,5 +1,5 @@
 //! Mass properties of the support structure and rotor assembled from components by parallel axes
-//! (method.md section 4).
+//! (docs/theory.md section 4).
 
 use nalgebra::{Matrix3, Vector3};
 

@@ -1,4 +1,4 @@
-//! The floating platform: rigid-body kinematics and mass properties (method.md sections 2 and 4).
+//! The floating platform: rigid-body kinematics and mass properties (docs/theory.md sections 2 and 4).
 
 pub mod kinematics;
 pub mod mass;

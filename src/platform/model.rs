@@ -1,4 +1,4 @@
-//! The 6-DOF rigid platform (method.md section 2): external loads, each its own function, and the
+//! The 6-DOF rigid platform (docs/theory.md section 2): external loads, each its own function, and the
 //! collected equations of motion M_s(X) X_ddot + C_s X_dot + K_s X = F_all advanced by the central
 //! difference of Eq. 52. All loads are in the body frame about the reference point O_t.
 
@@ -105,7 +105,7 @@ fn join(f: Vector3<f64>, m: Vector3<f64>) -> Vector6<f64> {
 
 impl PlatformModel {
     /// mu_inf from the strips submerged at rest: per strip, rho Ca A l (I - e e^T) on the strip's
-    /// own acceleration a + w_dot x r, with its moment about O_t (method.md section 2).
+    /// own acceleration a + w_dot x r, with its moment about O_t (docs/theory.md section 2).
     pub fn strip_added_mass(strips: &[Strip], rho: f64) -> Matrix6<f64> {
         let mut mu = Matrix6::zeros();
         let p = Matrix3::from_diagonal(&Vector3::new(1.0, 1.0, 0.0));

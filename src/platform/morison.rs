@@ -1,4 +1,4 @@
-//! Morison strip loads on the platform (method.md section 2, Eqs. 40-43), in the parts a line
+//! Morison strip loads on the platform (docs/theory.md section 2, Eqs. 40-43), in the parts a line
 //! backend can share: the platform's motion as the strips see it ([`StripFrame`]), each strip's
 //! constants ([`StripConst`]), and the sums over the strips ([`StripSums`]) that the host turns
 //! into the body-frame load ([`load_from_sums`]). WGSL twin of [`StripSums::add`]: `strips_pass` in

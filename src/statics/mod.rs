@@ -1,4 +1,4 @@
-//! Static equilibrium of the mooring at a platform pose (method.md section 1, "Static initial
+//! Static equilibrium of the mooring at a platform pose (docs/theory.md section 1, "Static initial
 //! shape"): [`solve`] (anchor-to-fairlead lines one by one; a network with free points as a whole
 //! in [`network`]), what they share ([`model`]), what `vfmoor statics` and `vfmoor stiffness`
 //! print ([`report`]), and the offset curve of `vfmoor offsets` ([`offsets`]).

@@ -1,4 +1,4 @@
-//! Static equilibrium of the mooring at a given platform pose (method.md section 1, "Static
+//! Static equilibrium of the mooring at a given platform pose (docs/theory.md section 1, "Static
 //! initial shape"): the analytic elastic catenary as the first guess, then dynamic relaxation with
 //! the line's own dynamics, the fairlead held fixed, and kinetic damping (velocities reset at each
 //! peak of the line's kinetic energy) until the largest node speed falls below the tolerance.

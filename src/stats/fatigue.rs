@@ -71,7 +71,7 @@ mod tests {
 
     #[test]
     fn nominal_diameter_changes_damage_ninefold() {
-        // (0.09 / 0.062)^(2 m) = 9.4 for m = 3: the warning, in numbers.
+        // (0.09 / 0.062)^(2 m) = 9.4 for m = 3: why the nominal diameter matters, in numbers.
         let c = [Cycle {
             range: 1e5,
             mean: 0.0,

@@ -1,4 +1,4 @@
-//! Extreme-value and fatigue statistics of tension records (groundwork for the ensembles issue):
+//! Extreme-value and fatigue statistics of tension records:
 //! ASTM E1049 rainflow counting, Miner damage on a T-N curve, and Gumbel fits of maxima.
 
 pub mod fatigue;

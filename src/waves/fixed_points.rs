@@ -5,7 +5,7 @@ use super::Waves;
 use crate::vec3::V3;
 
 /// The kinematics of one sea at points fixed in space, for many times: the undisplaced Morison
-/// strips of method.md section 2, which linear (first-order) wave theory evaluates at rest.
+/// strips of docs/theory.md section 2, which linear (first-order) wave theory evaluates at rest.
 ///
 /// At a fixed point, each component's depth profiles and the phase k s of its horizontal position
 /// are constants, so they are computed once here. A time then costs one sin and cos per component

@@ -1,4 +1,4 @@
-//! Linear (Airy) waves with finite-depth dispersion (method.md section 5): still water, a regular
+//! Linear (Airy) waves with finite-depth dispersion (docs/theory.md section 5): still water, a regular
 //! wave, or a JONSWAP random sea discretised into components with seeded random phases.
 //!
 //! Reproducibility: phases and frequency jitter come from ChaCha8 seeded with `seed` alone (a

@@ -96,7 +96,7 @@ pub struct SimulationSpec {
     /// the nodes are) or "substep" (every mooring step where the nodes are; CPU only).
     #[serde(default)]
     pub kinematics: KinematicsRefresh,
-    /// The fairlead's path over a coupling step: "straight" (default, method.md section 3: the
+    /// The fairlead's path over a coupling step: "straight" (default, docs/theory.md section 3: the
     /// straight line at the secant velocity) or "parabolic" (through the positions at t_{n-1},
     /// t_n and t_{n+1}: its velocity does not jump at each coupling step).
     #[serde(default)]
