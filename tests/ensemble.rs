@@ -225,6 +225,9 @@ fn shards_merge_into_the_single_run_and_a_killed_run_resumes_to_it() {
         .unwrap_err()
         .to_string();
     assert!(err.contains("realization 0") && err.contains("disjoint"), "{err}");
+    // A second merge into the merged folder is refused rather than overwriting it.
+    let err = merge(&[b.clone(), a.clone()], &merged).unwrap_err().to_string();
+    assert!(err.contains("--out") && err.contains("ensemble.json"), "{err}");
 
     // Killed: the binary, on one thread (one realization at a time), is stopped once its first
     // realization is on disk, then resumed.

@@ -35,6 +35,18 @@ struct ShardRun {
 /// Merges shard folders into `out`: the same realizations.csv and ensemble.json statistics as
 /// one run over all their realizations.
 pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<EnsembleDoc, Error> {
+    // The outputs of an earlier merge or ensemble are not overwritten.
+    if let Some(f) = ["ensemble.json", "realizations.csv", "plan.json"]
+        .iter()
+        .find(|f| out.join(f).exists())
+    {
+        return Err(Error::input(
+            out,
+            "--out",
+            format!("already holds {f}: the merge would overwrite an ensemble's outputs"),
+            "give a new or empty folder (delete the old outputs first to replace them)",
+        ));
+    }
     let mut plan: Option<Plan> = None;
     let mut records: Vec<(Record, &PathBuf)> = vec![];
     let (mut walls, mut simulated) = (0.0, 0.0);
