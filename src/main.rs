@@ -180,14 +180,14 @@ enum Cmd {
         /// Shard folders.
         #[arg(required = true)]
         dirs: Vec<PathBuf>,
-        /// Output folder.
+        /// Output folder (new, or without an ensemble's outputs).
         #[arg(long)]
         out: PathBuf,
     },
-    /// Plot channels of one or more runs' timeseries.csv into a PNG (one panel per channel, one
+    /// Plot channels of one or more runs' timeseries.csv into a PNG or SVG (one panel per channel, one
     /// line per run).
     Plot {
-        /// Run folders, each `DIR` or `DIR=label`.
+        /// Runs, each a run folder or a CSV file (`DIR/timeseries.csv`), optionally `=label`.
         #[arg(required = true)]
         runs: Vec<String>,
         /// Comma-separated channels, e.g. PtfmSurge,PtfmPitch,FairTen1.
@@ -199,7 +199,7 @@ enum Cmd {
         /// Title.
         #[arg(long, default_value = "")]
         title: String,
-        /// Output PNG.
+        /// Output file: SVG for a .svg name, else PNG (its folder is made).
         #[arg(long)]
         out: PathBuf,
     },

@@ -15,9 +15,19 @@ pub struct Run {
     pub rows: Vec<Vec<f64>>,
 }
 
-/// Reads `DIR/timeseries.csv`.
+/// The time-series file of `path`: `path/timeseries.csv` for a run's folder, `path` itself for a
+/// CSV file.
+pub fn series_file(path: &Path) -> PathBuf {
+    if path.is_file() {
+        path.to_path_buf()
+    } else {
+        path.join("timeseries.csv")
+    }
+}
+
+/// Reads a run's time series: `DIR/timeseries.csv`, or a CSV file given itself.
 pub fn read_run(dir: &Path, label: &str) -> Result<Run, Error> {
-    let path = dir.join("timeseries.csv");
+    let path = series_file(dir);
     let text = std::fs::read_to_string(&path).map_err(|e| Error::io(&path, e))?;
     let mut lines = text.lines();
     let header: Vec<String> = lines.next().unwrap_or("").split(',').map(str::to_string).collect();
@@ -293,15 +303,25 @@ pub fn run_args(args: &[String]) -> Vec<(PathBuf, String)> {
     args.iter()
         .map(|a| match a.split_once('=') {
             Some((d, l)) => (PathBuf::from(d), l.to_string()),
-            None => (
-                PathBuf::from(a),
-                Path::new(a)
-                    .file_name()
-                    .map(|f| f.to_string_lossy().to_string())
-                    .unwrap_or_default(),
-            ),
+            None => (PathBuf::from(a), default_label(Path::new(a))),
         })
         .collect()
+}
+
+/// A run's label when none is given: its folder's name (also for `DIR/timeseries.csv`), or a CSV
+/// file's stem.
+fn default_label(p: &Path) -> String {
+    let name = |p: &Path| {
+        p.file_name()
+            .map(|f| f.to_string_lossy().to_string())
+            .unwrap_or_default()
+    };
+    let is_csv = p.extension().is_some_and(|e| e.eq_ignore_ascii_case("csv"));
+    match (is_csv, p.file_stem()) {
+        (true, Some(stem)) if stem == "timeseries" => p.parent().map(name).unwrap_or_default(),
+        (true, Some(stem)) => stem.to_string_lossy().to_string(),
+        _ => name(p),
+    }
 }
 
 /// The offset curve as panels against the offset: the restoring force, and every line's fairlead

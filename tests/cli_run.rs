@@ -316,4 +316,28 @@ fn plot_makes_its_folder_and_writes_svg() {
         !text.contains(">-0<") && !text.contains(">-0.0<"),
         "a constant channel's ticks"
     );
+    // A CSV file is taken as well as a run's folder: a copy of the run's series, labelled by its
+    // stem, beside the folder's, labelled by the folder's name.
+    let csv = tmp.path().join("other.csv");
+    std::fs::copy(r.join("timeseries.csv"), &csv).unwrap();
+    let both = tmp.path().join("both.svg");
+    let (code, _, err) = vfmoor(&[
+        "plot",
+        r.join("timeseries.csv").to_str().unwrap(),
+        csv.to_str().unwrap(),
+        "--channels",
+        "FairTen1",
+        "--out",
+        both.to_str().unwrap(),
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    let text = std::fs::read_to_string(&both).unwrap();
+    let labels: Vec<&str> = text
+        .split("</text>")
+        .filter_map(|t| t.rsplit_once('>').map(|(_, l)| l.trim()))
+        .collect();
+    assert!(
+        labels.contains(&"r") && labels.contains(&"other"),
+        "legend labels: {labels:?}"
+    );
 }
