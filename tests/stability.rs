@@ -200,3 +200,51 @@ fn the_seabed_contact_bound_of_oc3_is_sharp() {
         }
     }
 }
+
+#[test]
+fn a_taut_line_clear_of_the_seabed_steps_at_its_axial_bound() {
+    // The taut line above, 100 m from a point 120 m above a 320 m seabed, with gravity, water
+    // and the default seabed (kbot 3e6 Pa/m, cbot 3e5 Pa s/m). No shape of it reaches the seabed
+    // (its lowest reach with the allowance is 108.6 m above it), so its step is the axial bound
+    // with BA, 1.602 ms, 1.34 times the seabed-contact bound (1.196 ms) it would otherwise have. The reference is the
+    // linear stability analysis the bounds come from (docs/theory.md section 1): 0.99 x the axial
+    // bound runs bounded, as the_axial_damping_bound_is_sharp shows for the same line without
+    // gravity, and the nodes never come near the seabed.
+    let (n, length) = (30usize, 100.0);
+    let dir = V3::new(0.6, 0.0, 0.8);
+    let anchor = V3::new(0.0, 0.0, -200.0);
+    let text = SingleLine {
+        depth: 320.0,
+        rho: 1025.0,
+        g: 9.80665,
+        line_type: "diameter = 0.1\nmass_per_length = 10.0\nea = 1.0e7\naxial_damping = -0.8",
+        anchor: anchor.to_array(),
+        fairlead: (anchor + dir * 101.0).to_array(),
+        length,
+        segments: n,
+        extra: "",
+    }
+    .toml();
+    let case = case_text(&text, Path::new("midwater.toml"));
+    let s = stable_step(&case.system.lines[0], &case.system.seabed);
+    let m = &case.mooring;
+    println!(
+        "mid-water taut line: bounds {s:?}; chosen limit {:.4} ms ({})",
+        m.limit * 1e3,
+        m.limit_term
+    );
+    assert_eq!(m.limit_term, StepLimit::AxialDamping);
+    assert_eq!(m.limit, s.axial_damping);
+    assert!(s.seabed_contact < m.limit / 1.3, "{s:?}");
+    let st = statics::solve(&case.system, &Pose::default(), &case.water, &case.statics).unwrap();
+    let rest = st.positions.clone();
+    let lowest = rest.iter().map(|x| x.z).fold(f64::MAX, f64::min);
+    assert!(lowest > case.system.seabed.z + 100.0, "{lowest}");
+    let size = 1e-4;
+    let start = perturbed(&rest, size, 11);
+    let (e, _) = run(&case, &rest, &start, 0.99 * m.limit, 20_000, 1e2 * size, &[]);
+    println!("at 0.99 x the axial bound: largest excursion {e:?} m");
+    // Bounded as in check_sharp: at most 20 x the perturbation.
+    let e = e.expect("unstable at 0.99 x the axial bound");
+    assert!(e < 20.0 * size, "{e} m");
+}

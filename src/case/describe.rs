@@ -2,7 +2,7 @@
 
 use super::model::{Case, Coupled};
 use crate::line::network::{Attach, End, PointKind};
-use crate::line::stability::{point_step, stable_step, AUTO_FRACTION};
+use crate::line::stability::{clearance, line_step, point_step, AUTO_FRACTION};
 use crate::line::MooringSystem;
 use crate::motion::Motion;
 
@@ -89,8 +89,9 @@ pub fn describe(c: &Case) -> String {
         sys.lines.len(),
         sys.nodes_per_realization()
     );
+    let rest = crate::statics::rest_ends(sys, &c.initial_pose());
     for (i, p) in sys.lines.iter().enumerate() {
-        let b = stable_step(p, &sys.seabed);
+        let b = line_step(sys, i, Some(&rest));
         let (lim, term) = b.limit();
         let _ = writeln!(
             s,
@@ -123,12 +124,15 @@ pub fn describe(c: &Case) -> String {
         } else {
             String::new()
         };
+        let contact = match rest[i].and_then(|e| clearance(p, e, sys.seabed.z)) {
+            Some(h) => format!("no seabed contact (the line stays {h:.1} m above the seabed)"),
+            None => format!("seabed contact {:.3} ms", 1e3 * b.seabed_contact),
+        };
         let _ = writeln!(
             s,
-            "    stable step: axial wave {:.3} ms, with axial damping {:.3} ms, seabed contact {:.3} ms{friction}, drag at {} m/s {:.3} ms -> {:.3} ms ({term})",
+            "    stable step: axial wave {:.3} ms, with axial damping {:.3} ms, {contact}{friction}, drag at {} m/s {:.3} ms -> {:.3} ms ({term})",
             1e3 * b.axial_wave,
             1e3 * b.axial_damping,
-            1e3 * b.seabed_contact,
             crate::line::stability::DRAG_SPEED,
             1e3 * b.drag,
             1e3 * lim

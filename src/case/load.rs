@@ -26,6 +26,14 @@ impl Case {
         self.spec.simulation.kinematics
     }
 
+    /// The pose the case starts from: the initial offsets of a coupled case, else the motion at 0.
+    pub fn initial_pose(&self) -> crate::motion::Pose {
+        match &self.coupled {
+            Some(cp) => crate::motion::Pose::from_dofs_deg(cp.initial),
+            None => self.motion.pose_at(0.0),
+        }
+    }
+
     /// Coupling steps of the whole run: the duration over dt, the last step whole.
     pub fn coupling_steps(&self) -> usize {
         (self.duration / self.dt - 1e-9).ceil() as usize

@@ -34,7 +34,7 @@ pub fn validate(spec: CaseFile, file: &Path) -> Result<Case, Error> {
     let system = super::network::mooring(&spec, &pose0, &env, seabed, file)?;
     let sim = &spec.simulation;
     let mut notes = vec![];
-    let mooring = choose_mooring_step(&system, sim, file, &mut notes)?;
+    let mooring = choose_mooring_step(&system, &pose0, sim, file, &mut notes)?;
     let statics = statics(&spec, file)?;
     let output = super::output::resolve(&spec.output, &system, file)?;
     let sea = sea::sea(&spec, &env, file)?;
@@ -274,15 +274,17 @@ fn statics(spec: &CaseFile, file: &Path) -> Result<StaticsOptions, Error> {
     })
 }
 
-/// The stable bound over all lines and the step to use.
+/// The stable bound over all lines and the step to use, the lines' ends resting at `pose0`.
 pub fn choose_mooring_step(
     sys: &MooringSystem,
+    pose0: &Pose,
     sim: &SimulationSpec,
     file: &Path,
     notes: &mut Vec<String>,
 ) -> Result<MooringStep, Error> {
     let (dt, requested) = (sim.dt, sim.mooring_dt);
-    let (limit, term, line) = system_step(sys);
+    let rest = crate::statics::rest_ends(sys, pose0);
+    let (limit, term, line) = system_step(sys, Some(&rest));
     let auto_k = auto_substeps(dt, limit);
     match requested {
         MooringDt::Auto => Ok(MooringStep {

@@ -47,10 +47,7 @@ pub fn fairleads(case: &Case, pose: &Pose, out: &mut [V3]) {
 
 /// The pose the case starts from: the initial offsets of a coupled case, else the motion at 0.
 pub fn initial_pose(case: &Case) -> Pose {
-    match &case.coupled {
-        Some(cp) => Pose::from_dofs_deg(cp.initial),
-        None => case.motion.pose_at(0.0),
-    }
+    case.initial_pose()
 }
 
 /// Static solution at the case's initial pose.

@@ -11,6 +11,7 @@
 use super::network::PointParams;
 use super::{LineParams, MooringSystem};
 use crate::physics::seabed::SeabedParams;
+use crate::vec3::V3;
 use std::fmt;
 
 /// The term that sets a bound.
@@ -149,6 +150,49 @@ pub fn stable_step(p: &LineParams, seabed: &SeabedParams) -> StableStep {
     }
 }
 
+/// What [`clearance`] allows a line's shape beyond its ends at rest: any shape whose length
+/// between its ends is at most `(1 + REACH_ALLOWANCE) L` is taken as possible. That covers a
+/// stretch of 10 % (beyond the breaking strain of chain and wire, near that of polyester) and
+/// each end moving 5 % of the line's length from where it rests.
+pub const REACH_ALLOWANCE: f64 = 0.2;
+
+/// The lowest z of the points P with `|P - a| + |P - b| <= s`: a prolate spheroid with foci `a`
+/// and `b`, semi-major axis s / 2 along b - a and semi-minor sqrt(s^2 - |b - a|^2) / 2. Its
+/// support in the direction n is sqrt(A^2 (n.u)^2 + B^2 (1 - (n.u)^2)).
+pub fn lowest_reach(a: V3, b: V3, s: f64) -> f64 {
+    let d = b - a;
+    let c = 0.5 * d.norm();
+    let semi_major = 0.5 * s.max(2.0 * c);
+    let minor2 = semi_major * semi_major - c * c;
+    let uz2 = if c > 0.0 { (d.z / (2.0 * c)).powi(2) } else { 0.0 };
+    0.5 * (a.z + b.z) - (semi_major * semi_major * uz2 + minor2 * (1.0 - uz2)).sqrt()
+}
+
+/// How far above the seabed line `p` stays at least, with its ends resting at `ends` (global)
+/// [m]; `None` where it may reach the seabed (its lowest reach, with [`REACH_ALLOWANCE`], is at or
+/// below it).
+pub fn clearance(p: &LineParams, ends: [V3; 2], seabed_z: f64) -> Option<f64> {
+    let reach = lowest_reach(ends[0], ends[1], (1.0 + REACH_ALLOWANCE) * p.length);
+    (reach > seabed_z).then_some(reach - seabed_z)
+}
+
+/// Where each line's ends rest (global), `None` for a line that may move off them (a free end)
+/// or when not known.
+pub type RestEnds<'a> = Option<&'a [Option<[V3; 2]>]>;
+
+/// The bounds of line `i` of `sys`: those of [`stable_step`], less the seabed's where the line
+/// cannot reach it from the ends `rest` gives ([`clearance`]).
+pub fn line_step(sys: &MooringSystem, i: usize, rest: RestEnds) -> StableStep {
+    let p = &sys.lines[i];
+    let mut b = stable_step(p, &sys.seabed);
+    let ends = rest.and_then(|r| r.get(i).copied().flatten());
+    if ends.is_some_and(|e| clearance(p, e, sys.seabed.z).is_some()) {
+        b.seabed_contact = f64::INFINITY;
+        b.seabed_friction = f64::INFINITY;
+    }
+    b
+}
+
 /// The bound of a free point [s]: its mass, its added mass and half the end node of every line
 /// attached (the point's inertia along any line) on the sum of the end elements' axial stiffness
 /// EA / l0 under their axial damping BA / l0, and on its seabed contact (kbot, cbot on its area
@@ -177,11 +221,12 @@ pub fn point_step(sys: &MooringSystem, pt: &PointParams) -> f64 {
 }
 
 /// The smallest bound over every line and free point of `sys` [s], the term that sets it and the
-/// line (0-based; for a point, its first line).
-pub fn system_step(sys: &MooringSystem) -> (f64, StepLimit, usize) {
+/// line (0-based; for a point, its first line). A line that cannot reach the seabed from the
+/// ends `rest` gives is not bound by it ([`line_step`]).
+pub fn system_step(sys: &MooringSystem, rest: RestEnds) -> (f64, StepLimit, usize) {
     let (mut limit, mut term, mut line) = (f64::INFINITY, StepLimit::AxialWave, 0);
-    for (i, p) in sys.lines.iter().enumerate() {
-        let (l, t) = stable_step(p, &sys.seabed).limit();
+    for i in 0..sys.lines.len() {
+        let (l, t) = line_step(sys, i, rest).limit();
         if l < limit {
             (limit, term, line) = (l, t, i);
         }
@@ -268,6 +313,39 @@ mod tests {
         assert!((s.axial_damping - 6.50e-3).abs() < 0.05e-3, "{s:?}");
         assert!((s.seabed_contact - 6.1e-3).abs() < 0.05e-3, "{s:?}");
         assert_eq!(s.limit().1, StepLimit::SeabedContact);
+    }
+
+    #[test]
+    fn the_lowest_reach_is_the_spheroids_closed_form() {
+        // Foci 2 m apart, sum 4 m: semi-axes 2 and sqrt(3). Level foci reach down by the minor
+        // semi-axis; a vertical pair by the lower focus less half the slack, (4 - 2) / 2.
+        let o = V3::ZERO;
+        assert!((lowest_reach(o, V3::new(2.0, 0.0, 0.0), 4.0) + 3f64.sqrt()).abs() < 1e-14);
+        assert!((lowest_reach(o, V3::new(0.0, 0.0, -2.0), 4.0) + 3.0).abs() < 1e-14);
+        // At 60 degrees to the vertical the support is sqrt(a^2 / 4 + 3 b^2 / 4) below the centre.
+        let b = V3::new(3f64.sqrt(), 0.0, -1.0);
+        let want = -0.5 - (4.0 * 0.25 + 3.0 * 0.75f64).sqrt();
+        assert!((lowest_reach(o, b, 4.0) - want).abs() < 1e-14);
+        // A line no longer than its chord is the chord: its lower end.
+        assert_eq!(lowest_reach(o, V3::new(0.0, 0.0, -2.0), 1.0), -2.0);
+    }
+
+    #[test]
+    fn a_line_clear_of_the_seabed_is_not_bound_by_it() {
+        let (p, sb) = oc3();
+        // OC3's anchor lies on the seabed: the contact bound stays.
+        let oc3_ends = [V3::new(853.87, 0.0, -320.0), V3::new(5.2, 0.0, -70.0)];
+        assert_eq!(clearance(&p, oc3_ends, sb.z), None);
+        // The same line hung between two points: 902.2 m of line with the allowance, 1082.64 m,
+        // between points 700 m apart sags at most sqrt(541.32^2 - 350^2) = 412.9 m, so from 300 m
+        // above the seabed it may reach it; between points at the surface 900 m apart it sags at
+        // most sqrt(541.32^2 - 450^2) = 300.9 m, and stays 19.1 m above the seabed.
+        let hung = |z: f64, dx: f64| [V3::new(0.0, 0.0, z), V3::new(dx, 0.0, z)];
+        assert_eq!(clearance(&p, hung(-20.0, 700.0), sb.z), None);
+        let half = 0.5 * 1.2 * 902.2f64;
+        let sag = (half * half - 450.0f64 * 450.0).sqrt();
+        let h = clearance(&p, hung(0.0, 900.0), sb.z).unwrap();
+        assert!((h - (320.0 - sag)).abs() < 1e-9 && (h - 19.1).abs() < 0.05, "{h}");
     }
 
     #[test]

@@ -3,8 +3,8 @@
 
 use crate::line::catenary::Catenary;
 use crate::line::kernel::EndForces;
-use crate::line::network::PointKind;
-use crate::line::LineParams;
+use crate::line::network::{Attach, PointKind};
+use crate::line::{LineParams, MooringSystem};
 use crate::motion::Pose;
 use crate::physics::seabed::SeabedParams;
 use crate::vec3::V3;
@@ -136,6 +136,20 @@ pub fn end_b_position(p: &LineParams, pose: &Pose) -> V3 {
         PointKind::Fairlead => pose.to_global(p.ends[1].position),
         PointKind::Fixed | PointKind::Free => p.ends[1].position,
     }
+}
+
+/// Where each line's ends rest at `pose` (global), `None` for a line with a free end (a free
+/// point moves with its loads): what [`crate::line::stability::system_step`] takes.
+pub fn rest_ends(sys: &MooringSystem, pose: &Pose) -> Vec<Option<[V3; 2]>> {
+    let end = |a: &Attach| match a.kind {
+        PointKind::Fixed => Some(a.position),
+        PointKind::Fairlead => Some(pose.to_global(a.position)),
+        PointKind::Free => None,
+    };
+    sys.lines
+        .iter()
+        .map(|p| Some([end(&p.ends[0])?, end(&p.ends[1])?]))
+        .collect()
 }
 
 /// Adds force `f` at arm `arm` from the reference point to a platform load.

@@ -60,7 +60,7 @@ pub fn solve_network(
         x0.extend(initial_shape(p, &sys.seabed, end_a(sys, li), ends_b[li], catenary).0);
     }
     let mut st = BatchState::at_rest(&relaxed, &x0, 1);
-    let h = AUTO_FRACTION * system_step(&relaxed).0;
+    let h = AUTO_FRACTION * system_step(&relaxed, None).0;
     let spans: Vec<StepSpan> = relaxed
         .lines
         .iter()
