@@ -1,9 +1,10 @@
 //! A taut line in vacuum without gravity, both ends fixed, started from its first axial mode shape,
-//! oscillates at the discrete chain's first axial frequency (required: 1 %; measured
-//! 7.8e-6, the central difference's own period error (w h)^2 / 24 and the interpolated zero
-//! crossings; tolerance 2.4e-5, 3x). Closed form for
-//! N - 1 free equal masses M = m l0 between N equal springs k = EA / l0 with fixed ends:
-//! w_1 = 2 sqrt(k / M) sin(pi / (2 N)).
+//! oscillates at the discrete chain's first axial frequency, as the central difference gives it
+//! (required: 1 %). Closed form for N - 1 free equal masses M = m l0 between N equal springs
+//! k = EA / l0 with fixed ends: w_1 = 2 sqrt(k / M) sin(pi / (2 N)); the central difference of
+//! step h advances that mode at w_h = (2 / h) asin(w_1 h / 2), a period (w_1 h)^2 / 24 shorter
+//! (4.57e-4 at the auto step of 3.333 ms). Measured against w_h: 6.0e-6, the interpolated zero
+//! crossings of the 10 ms samples; tolerance 1.8e-5, 3x.
 
 mod common;
 use common::*;
@@ -64,11 +65,13 @@ fn first_axial_mode_frequency() {
     }
     let periods = crossings.len() - 1;
     let t_measured = (crossings[periods] - crossings[0]) / periods as f64;
-    let t_exact = 2.0 * std::f64::consts::PI / w1;
+    let t_chain = 2.0 * std::f64::consts::PI / w1;
+    let t_exact = 2.0 * std::f64::consts::PI / ((2.0 / h) * (0.5 * w1 * h).asin());
     println!(
-        "first axial mode: period {t_measured:.8} s vs closed form {t_exact:.8} s ({:.2e} relative) over {periods} periods (h = {h:.3e} s)",
-        rel(t_measured, t_exact)
+        "first axial mode: period {t_measured:.8} s vs closed form {t_exact:.8} s with the step ({:.2e} relative), {t_chain:.8} s without ({:.2e}), over {periods} periods (h = {h:.3e} s)",
+        rel(t_measured, t_exact),
+        rel(t_measured, t_chain)
     );
     assert!(periods >= 15);
-    assert!(rel(t_measured, t_exact) < 2.4e-5);
+    assert!(rel(t_measured, t_exact) < 1.8e-5);
 }
