@@ -180,20 +180,23 @@ pub(crate) fn tidy(v: f64) -> String {
 }
 
 /// At most two points (the lowest and the highest, in time order) per `columns`-th of the time
-/// span: a long series drawn as its envelope, without the staircase of overdrawn pixels.
+/// span, and the first and last samples: a long series drawn as its envelope, without the
+/// staircase of overdrawn pixels, over the series' whole time span.
 pub(crate) fn decimate(pts: Vec<(f64, f64)>, columns: usize) -> Vec<(f64, f64)> {
-    if pts.len() <= 2 * columns || pts.len() < 2 {
+    if pts.len() <= 2 * columns + 2 || pts.len() < 2 {
         return pts;
     }
-    let (t0, t1) = (pts[0].0, pts[pts.len() - 1].0);
+    let n = pts.len();
+    let (t0, t1) = (pts[0].0, pts[n - 1].0);
     let w = (t1 - t0) / columns as f64;
-    let mut out = Vec::with_capacity(2 * columns + 2);
+    let column = |t: f64| (((t - t0) / w) as usize).min(columns - 1);
+    let mut keep = Vec::with_capacity(2 * columns + 2);
+    keep.push(0);
     let mut k = 0;
-    while k < pts.len() {
-        let col = (((pts[k].0 - t0) / w) as usize).min(columns - 1);
-        let mut end = k;
-        let (mut lo, mut hi) = (k, k);
-        while end < pts.len() && ((((pts[end].0 - t0) / w) as usize).min(columns - 1)) == col {
+    while k < n {
+        let col = column(pts[k].0);
+        let (mut lo, mut hi, mut end) = (k, k, k);
+        while end < n && column(pts[end].0) == col {
             if pts[end].1 < pts[lo].1 {
                 lo = end;
             }
@@ -202,14 +205,13 @@ pub(crate) fn decimate(pts: Vec<(f64, f64)>, columns: usize) -> Vec<(f64, f64)> 
             }
             end += 1;
         }
-        let (a, b) = if lo <= hi { (lo, hi) } else { (hi, lo) };
-        out.push(pts[a]);
-        if b != a {
-            out.push(pts[b]);
-        }
+        keep.push(lo.min(hi));
+        keep.push(lo.max(hi));
         k = end;
     }
-    out
+    keep.push(n - 1);
+    keep.dedup();
+    keep.into_iter().map(|i| pts[i]).collect()
 }
 
 /// Draws the panels of [`plot_against`] on `root`.
@@ -389,12 +391,14 @@ mod tests {
     }
 
     #[test]
-    fn decimation_keeps_every_columns_extremes_in_time_order() {
+    fn decimation_keeps_every_columns_extremes_and_the_ends_in_time_order() {
         let pts: Vec<(f64, f64)> = (0..100_000)
             .map(|i| (i as f64 * 0.01, (i as f64 * 0.37).sin()))
             .collect();
         let d = decimate(pts.clone(), 500);
-        assert!(d.len() <= 1000 && d.len() >= 500);
+        assert!(d.len() <= 1002 && d.len() >= 500);
+        // The whole time span, so that panels of one figure share their time axis.
+        assert_eq!((d[0], d[d.len() - 1]), (pts[0], pts[pts.len() - 1]));
         assert!(d.windows(2).all(|w| w[0].0 < w[1].0));
         let (lo, hi) = pts
             .iter()

@@ -45,7 +45,13 @@ pub fn write_all(dir: &Path, records: &[Record], range_bin: f64, series: Option<
     std::fs::create_dir_all(&pd).map_err(|e| Error::io(&pd, e))?;
     let mut out = vec![];
     if let Some(s) = series {
-        let run = read_run(s, &s.file_name().unwrap_or_default().to_string_lossy())?;
+        let name = s.file_name().unwrap_or_default().to_string_lossy().into_owned();
+        let run = read_run(s, &name)?;
+        // The series folder is `series/r000012` for realization 12.
+        let title = match name.strip_prefix('r').and_then(|i| i.parse::<usize>().ok()) {
+            Some(i) => format!("Fairlead tensions of realization {i}"),
+            None => format!("Fairlead tensions, {name}"),
+        };
         let chans: Vec<String> = run
             .header
             .iter()
@@ -53,7 +59,7 @@ pub fn write_all(dir: &Path, records: &[Record], range_bin: f64, series: Option<
             .cloned()
             .collect();
         let p = pd.join("tension_series.png");
-        plot(&[run], &chans, 0.0, &format!("Fairlead tensions, {}", s.display()), &p)?;
+        plot(&[run], &chans, 0.0, &title, &p)?;
         out.push(p);
     }
     let Some((ch, maxima)) = governing_tension(records) else {
