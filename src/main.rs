@@ -196,9 +196,9 @@ enum Cmd {
         /// Plot from this time on [s].
         #[arg(long, default_value_t = 0.0)]
         from: f64,
-        /// Title.
-        #[arg(long, default_value = "")]
-        title: String,
+        /// Title [default: the runs' labels].
+        #[arg(long)]
+        title: Option<String>,
         /// Output file: SVG for a .svg name, else PNG (its folder is made).
         #[arg(long)]
         out: PathBuf,
@@ -399,6 +399,10 @@ fn real_main() -> Result<()> {
                 .into_iter()
                 .map(|(d, l)| vfmoor::plot::read_run(&d, &l))
                 .collect::<Result<Vec<_>, _>>()?;
+            let title = title.unwrap_or_else(|| {
+                let labels: Vec<&str> = runs.iter().map(|r| r.label.as_str()).collect();
+                labels.join(", ")
+            });
             vfmoor::plot::plot(&runs, &channels, from, &title, &out)?;
             println!("wrote {}", out.display());
         }

@@ -311,6 +311,13 @@ fn plot_makes_its_folder_and_writes_svg() {
         "{}",
         &text[..200.min(text.len())]
     );
+    // Without --title, the figure is titled by the run's label (one run draws no legend).
+    let texts = |svg: &str| -> Vec<String> {
+        svg.split("</text>")
+            .filter_map(|t| t.rsplit_once('>').map(|(_, l)| l.trim().to_string()))
+            .collect()
+    };
+    assert!(texts(&text).contains(&"r".to_string()), "title: {:?}", texts(&text));
     // PtfmSway is 0 throughout: its ticks read 0 and never -0.
     assert!(
         !text.contains(">-0<") && !text.contains(">-0.0<"),
@@ -332,12 +339,10 @@ fn plot_makes_its_folder_and_writes_svg() {
     ]);
     assert_eq!(code, Some(0), "{err}");
     let text = std::fs::read_to_string(&both).unwrap();
-    let labels: Vec<&str> = text
-        .split("</text>")
-        .filter_map(|t| t.rsplit_once('>').map(|(_, l)| l.trim()))
-        .collect();
+    let labels = texts(&text);
+    let has = |l: &str| labels.iter().any(|t| t == l);
     assert!(
-        labels.contains(&"r") && labels.contains(&"other"),
-        "legend labels: {labels:?}"
+        has("r") && has("other") && has("r, other"),
+        "legend labels and title: {labels:?}"
     );
 }
