@@ -1,7 +1,7 @@
 //! OC3-Hywind statics against MoorPy 1.3.0 (tests/data/moorpy_static.json and
-//! moorpy_offset_curve.csv, copied from the project's validation data). MoorPy's continuous
-//! catenary is exact to round-off (moorpy_static.json checks it against an independent catenary
-//! to 2e-16); the differences are this solver's 30-segment discretisation, with the touchdown
+//! moorpy_offset_curve.csv, its runs of this mooring, listed in tests/data/README.md). MoorPy's
+//! continuous catenary is exact to round-off (moorpy_static.json checks it against an independent
+//! catenary to 2e-16); the differences are this solver's 30-segment discretisation, with the touchdown
 //! between nodes. The requirement was 0.3 % to 2 %; the measured errors are 10 to 50 times smaller,
 //! and the tolerances below are 3x them.
 
