@@ -416,8 +416,8 @@ fn lc2_mean_offset_is_the_static_equilibrium_under_the_mean_thrust() {
     // - first-order waves leave a mean load. With the strips' kinematics at rest (the default,
     //   `platform.wave_kinematics = "undisplaced"`) what remains is the normal projection on the
     //   tilted axis (pitch times the vertical water velocity and acceleration), a second-order
-    //   drift downwave: +0.232 m (+1.7 %) in surge, +0.5 % in pitch (README, "Wave kinematics at
-    //   the strips").
+    //   drift downwave: +0.232 m (+1.7 %) in surge, +0.5 % in pitch (docs/coupled.md, "Wave
+    //   kinematics at the strips").
     // So the mean is compared with MoorPy under the run's own mean thrust (`thrust_sweep`), and
     // what is left is that drift. Surge: downwave and within the required 3 % (measured +1.7 %; the
     // drift is a model effect, not an error, so 3x of it would only loosen the required bound).
@@ -430,7 +430,7 @@ fn lc2_mean_offset_is_the_static_equilibrium_under_the_mean_thrust() {
 #[test]
 fn lc2_displaced_wave_kinematics_add_a_mean_drift() {
     // Kinematics at the displaced strips keep the displacement times the kinematics' gradient, a
-    // second-order load with a mean (README, "Wave kinematics at the strips"): against MoorPy's
+    // second-order load with a mean (docs/coupled.md, wave kinematics): against MoorPy's
     // equilibrium under the run's own mean thrust the surge moves downwave beyond the required 3 %
     // (measured +6.2 %, pitch +2.2 %). This is why they are not the default.
     let (surge, pitch, s_eq, p_eq) = lc2_with_the_wave("displaced");
@@ -613,12 +613,12 @@ fn lc3_coupling_choices_stay_close_to_the_reference_scheme() {
     // LC3 over 100 s against the method's reference scheme (dt = 0.01 s, fairleads on the straight
     // line, kinematics where the nodes are: docs/theory.md section 3). The shipped case takes
     // dt = 0.05 s with the parabolic fairlead path and the kinematics at the nodes' static
-    // positions (README, Speed). The parabola must take out most of the coupling error of the
+    // positions (docs/coupled.md). The parabola must take out most of the coupling error of the
     // straight line at 0.05 s (RMS of FairTen1 below half of it, and below 170 N, 3x the
     // measured 55.8 N against the straight path's 259.6 N), leave FairTen1 within 700 N of the
     // reference everywhere (3x the measured 234.1 N), and the static-position kinematics must
-    // change the tensions by under 7 N (3x the measured 2.07 N; README, kinematics at the line
-    // nodes).
+    // change the tensions by under 7 N (3x the measured 2.07 N; docs/coupled.md, kinematics at the
+    // line nodes).
     let rms_and_max = |a: &[f64], b: &[f64]| {
         let d: Vec<f64> = a.iter().zip(b).map(|(x, y)| (x - y).abs()).collect();
         let rms = (d.iter().map(|x| x * x).sum::<f64>() / d.len() as f64).sqrt();

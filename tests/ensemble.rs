@@ -326,7 +326,7 @@ fn three_hour_jonswap_realizations_are_gaussian_seas_of_the_spectrum() {
     // so the checks are of what the normalisation does not fix:
     // - the mean zero-upcrossing period against Rice's T_z = 2 pi sqrt(m0 / m2) of the closed-form
     //   JONSWAP (tests/common, written independently of vfmoor::waves) over the generator's band
-    //   0.3 to 4.0 w_p (README, Waves);
+    //   0.3 to 4.0 w_p (docs/theory.md, 5. Waves);
     // - the fraction of time above Hs / 2 (= 2 standard deviations, with the realization's own
     //   Hs) against the Gaussian 1 - Phi(2) = 2.275 %;
     // - the sample kurtosis against that of a sum of sinusoids with random phases,

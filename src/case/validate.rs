@@ -52,7 +52,7 @@ pub fn validate(spec: CaseFile, file: &Path) -> Result<Case, Error> {
     if spec.seabed.friction_velocity.is_some() {
         notes.push(format!(
             "{}: `seabed.friction_velocity` is no longer used: seabed friction sticks below mu N and slides at it \
-             (README, Seabed); remove the key",
+             (docs/theory.md, seabed); remove the key",
             file.display()
         ));
     }

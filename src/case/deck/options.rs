@@ -162,7 +162,7 @@ pub fn read(sec: Option<&Section>, path: &Path) -> Result<Options, Error> {
                 "has no effect without MoorDyn's wave kinematics; vfmoor's sea is [waves]".to_string()
             }
             "FRICDAMP" | "CV" => "vfmoor's friction does not ramp with the sliding speed: each node sticks on a \
-                                  friction anchor until mu N, then slides (README, Seabed friction)"
+                                  friction anchor until mu N, then slides (docs/theory.md, seabed)"
                 .to_string(),
             "STATDYNFRICSCALE" | "MC" => "vfmoor has one friction coefficient, static and sliding".to_string(),
             "INERTIALF" | "INERTIALF_RAMPT" => "concerns the forces MoorDyn returns on coupled bodies and rods, which \

@@ -259,7 +259,7 @@ pub fn translate(text: &str, path: &Path) -> Result<Translation, Error> {
             f.line,
             format!(
                 "`{}` = {} is vfmoor's seabed.friction, but its law differs: each node sticks on a friction anchor \
-                 until mu N, then slides (README, Seabed friction), where MoorDyn ramps the friction with the \
+                 until mu N, then slides (docs/theory.md, seabed), where MoorDyn ramps the friction with the \
                  sliding speed",
                 f.name, f.value
             ),
