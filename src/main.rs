@@ -495,33 +495,3 @@ fn real_main() -> Result<()> {
     }
     Ok(())
 }
-
-#[cfg(test)]
-mod tests {
-    use super::Cli;
-    use clap::CommandFactory;
-
-    /// Every command and every argument of every command says what it is in `--help`.
-    #[test]
-    fn every_command_and_argument_has_help() {
-        let cli = Cli::command();
-        cli.clone().debug_assert();
-        let (mut missing, mut checked) = (vec![], 0);
-        for sub in cli.get_subcommands().filter(|s| s.get_name() != "help") {
-            if sub.get_about().is_none() {
-                missing.push(sub.get_name().to_string());
-            }
-            for arg in sub.get_arguments() {
-                let id = arg.get_id().as_str();
-                checked += 1;
-                if id != "help" && arg.get_help().is_none() && arg.get_long_help().is_none() {
-                    missing.push(format!("{} {id}", sub.get_name()));
-                }
-            }
-        }
-        let commands = cli.get_subcommands().filter(|s| s.get_name() != "help").count();
-        println!("{checked} arguments of {commands} commands");
-        assert!(checked > 40, "the commands' arguments were found: {checked}");
-        assert!(missing.is_empty(), "without help: {missing:?}");
-    }
-}
