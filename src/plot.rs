@@ -183,7 +183,7 @@ pub(crate) fn tidy(v: f64) -> String {
 /// span, and the first and last samples: a long series drawn as its envelope, without the
 /// staircase of overdrawn pixels, over the series' whole time span.
 pub(crate) fn decimate(pts: Vec<(f64, f64)>, columns: usize) -> Vec<(f64, f64)> {
-    if pts.len() <= 2 * columns + 2 || pts.len() < 2 {
+    if pts.len() <= 2 * columns + 2 {
         return pts;
     }
     let n = pts.len();

@@ -1,7 +1,7 @@
 //! `ensemble.json`, typed, and the outputs made from the records alone: `realizations.csv`, the
 //! statistics and the plots.
 
-use super::files::{read_json, write_json};
+use super::files::{read_json, series_dir, write_json};
 use super::plan::Plan;
 use super::plots;
 use super::record::Record;
@@ -9,7 +9,7 @@ use super::summary::{self, GumbelFits, Statistics};
 use crate::output::write_atomic;
 use crate::Error;
 use serde::{Deserialize, Serialize};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 /// Where an ensemble's time loop spent its time [s]: the platforms' steps, the records
 /// (statistics, rainflow counts, series files) and the line backend (`lines`). On the GPU the
@@ -211,12 +211,13 @@ pub fn write_outputs(dir: &Path, plan: &Plan, records: &[Record], run: EnsembleR
         summary::realizations_csv(records, &keys).as_bytes(),
     )?;
     // The time-series plot uses the first kept realization of the range.
-    let series = std::fs::read_dir(dir.join("series")).ok().and_then(|rd| {
-        let mut v: Vec<PathBuf> = rd.filter_map(|e| e.ok().map(|e| e.path())).collect();
-        v.sort();
-        v.into_iter().find(|p| p.join("timeseries.csv").exists())
-    });
-    let plots = plots::write_all(dir, records, plan.fatigue.range_bin, series.as_deref())?;
+    let series = records
+        .iter()
+        .map(|r| (r.realization, series_dir(dir, r.realization)))
+        .filter(|(_, p)| p.join("timeseries.csv").exists())
+        .min_by_key(|(i, _)| *i);
+    let series = series.as_ref().map(|(i, p)| (*i, p.as_path()));
+    let plots = plots::write_all(dir, records, plan.fatigue.range_bin, series)?;
     let statistics = summary::statistics(records, plan.window, plan.hs_target, plan.fatigue.hours_per_year);
     let design = plan
         .design

@@ -38,20 +38,19 @@ pub fn governing_tension(records: &[Record]) -> Option<(String, Vec<f64>)> {
 }
 
 /// Writes the plots into `dir/plots/` and returns their paths. `series` is a kept realization's
-/// folder, if any.
-pub fn write_all(dir: &Path, records: &[Record], range_bin: f64, series: Option<&Path>) -> Result<Vec<PathBuf>, Error> {
+/// index and folder, if any.
+pub fn write_all(
+    dir: &Path,
+    records: &[Record],
+    range_bin: f64,
+    series: Option<(usize, &Path)>,
+) -> Result<Vec<PathBuf>, Error> {
     register_font();
     let pd = dir.join("plots");
     std::fs::create_dir_all(&pd).map_err(|e| Error::io(&pd, e))?;
     let mut out = vec![];
-    if let Some(s) = series {
-        let name = s.file_name().unwrap_or_default().to_string_lossy().into_owned();
-        let run = read_run(s, &name)?;
-        // The series folder is `series/r000012` for realization 12.
-        let title = match name.strip_prefix('r').and_then(|i| i.parse::<usize>().ok()) {
-            Some(i) => format!("Fairlead tensions of realization {i}"),
-            None => format!("Fairlead tensions, {name}"),
-        };
+    if let Some((i, s)) = series {
+        let run = read_run(s, &format!("realization {i}"))?;
         let chans: Vec<String> = run
             .header
             .iter()
@@ -59,7 +58,13 @@ pub fn write_all(dir: &Path, records: &[Record], range_bin: f64, series: Option<
             .cloned()
             .collect();
         let p = pd.join("tension_series.png");
-        plot(&[run], &chans, 0.0, &title, &p)?;
+        plot(
+            &[run],
+            &chans,
+            0.0,
+            &format!("Fairlead tensions of realization {i}"),
+            &p,
+        )?;
         out.push(p);
     }
     let Some((ch, maxima)) = governing_tension(records) else {
