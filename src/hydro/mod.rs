@@ -35,7 +35,9 @@ pub struct Radiation {
 
 /// First-order wave excitation per unit wave amplitude (WAMIT `.3`), dimensional: the load
 /// Re{X(omega, beta) a e^{i omega t}} on the body at rest for an incident wave of elevation
-/// Re{a e^{i omega t}} at the body origin travelling towards heading beta.
+/// Re{a e^{i omega t}} at the body origin travelling towards heading beta. The same table holds a
+/// body's displacement RAOs (WAMIT `.4`, [`wamit::read_motion_rao`]): X is then the motion per
+/// unit wave amplitude [m/m, rad/m] (see [`crate::motion::rao`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Excitation {
     /// Frequencies [rad/s], increasing.

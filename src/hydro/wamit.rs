@@ -1,4 +1,4 @@
-//! Readers of WAMIT's numeric output files (`.1`, `.3`, `.hst`, `.12d`, `.8`/`.9`), made
+//! Readers of WAMIT's numeric output files (`.1`, `.3`, `.4`, `.hst`, `.12d`, `.8`/`.9`), made
 //! dimensional as WAMIT defines its outputs (WAMIT User Manual v7.4, chapter 3) and as OpenFAST
 //! HydroDyn reads them (`modules/hydrodyn/src/WAMIT.f90`, `WAMIT2.f90`).
 //!
@@ -145,11 +145,26 @@ pub fn read_radiation(path: impl AsRef<Path>, ulen: f64, rho: f64) -> Result<Rad
 /// DOFs the file lacks are zero. Rows at periods -1 and 0 (limits WAMIT does not compute for
 /// diffraction) are skipped.
 pub fn read_excitation(path: impl AsRef<Path>, ulen: f64, rho: f64, g: f64) -> Result<Excitation, Error> {
-    let path = path.as_ref();
+    read_transfer(path.as_ref(), |i| rho * g * ulen.powi(if i < 3 { 2 } else { 3 }))
+}
+
+/// Motion RAOs from a WAMIT `.4` file (the same columns as `.3`), length scale `ulen` [m]:
+/// WAMIT writes translations per unit wave amplitude and rotations per A / L, so translations
+/// come out in m/m and rotations in rad/m (WAMIT User Manual v7.4, section 4.4).
+pub fn read_motion_rao(path: impl AsRef<Path>, ulen: f64) -> Result<Excitation, Error> {
+    read_transfer(path.as_ref(), |i| if i < 3 { 1.0 } else { 1.0 / ulen })
+}
+
+/// A table of PER BETA I Mod Pha Re Im rows, each DOF `i`'s Re + i Im times `scale(i)`.
+fn read_transfer(path: &Path, scale: impl Fn(usize) -> f64) -> Result<Excitation, Error> {
     let rows: Vec<Row> = read_rows(path, 7, 7, "PER BETA I Mod Pha Re Im")?
         .into_iter()
         .filter(|r| r.v[0] > 0.0)
         .collect();
+    if rows.is_empty() {
+        let problem = "no rows at a positive period".to_string();
+        return Err(Error::input(path, "line 1", problem, FIX_FORMAT));
+    }
     let periods = grid(rows.iter().map(|r| r.v[0]).collect());
     let headings = grid(rows.iter().map(|r| r.v[1]).collect());
     let (np, nh) = (periods.len(), headings.len());
@@ -158,8 +173,7 @@ pub fn read_excitation(path: impl AsRef<Path>, ulen: f64, rho: f64, g: f64) -> R
     for r in &rows {
         let i = dof(path, r, 2)?;
         let k = (np - 1 - index(&periods, r.v[0])) * nh + index(&headings, r.v[1]);
-        let scale = rho * g * ulen.powi(if i < 3 { 2 } else { 3 });
-        x[k][i] = Complex::new(r.v[5], r.v[6]) * scale;
+        x[k][i] = Complex::new(r.v[5], r.v[6]) * scale(i);
         seen[k] = true;
     }
     if let Some(k) = seen.iter().position(|s| !s) {
