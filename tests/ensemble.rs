@@ -349,7 +349,7 @@ fn three_hour_jonswap_realizations_are_gaussian_seas_of_the_spectrum() {
     let (mut hs, mut tz, mut above, mut kurt, mut kurt_th) = (vec![], vec![], vec![], vec![], vec![]);
     for i in 0..12 {
         let m = ens.member(i, true).unwrap();
-        let w = &m.coupled.waves;
+        let w = m.floating.waves();
         let mut acc = Accumulator::new(&names, 20.0, 10800.0, &[TnCurve::studless_chain(0.0625)], 1e4);
         let mut eta = vec![];
         for k in 0..=(10820 * 4) {

@@ -201,6 +201,10 @@ fn steps(c: &Case, s: &mut String) {
         Motion::Fixed => "fixed".to_string(),
         Motion::Sinusoid(_) => "sinusoid".into(),
         Motion::Table { time, .. } => format!("table of {} rows", time.len()),
+        Motion::Rao(_) => format!(
+            "RAO-driven ({}) in the case's sea",
+            c.spec.motion.as_ref().and_then(|m| m.file.as_deref()).unwrap_or("")
+        ),
     };
     let _ = writeln!(s, "  motion: {motion}");
 }

@@ -12,6 +12,8 @@ use super::sea;
 use super::spec::CaseFile;
 use super::validate::{self, plausible};
 use crate::backend::{FairleadPath, KinematicsRefresh};
+use crate::motion::Motion;
+use crate::waves::Waves;
 use crate::Error;
 use std::path::Path;
 
@@ -84,13 +86,7 @@ impl Case {
     /// batch sums the strips on the device and needs no tables: about 350 KB a realization for
     /// LC3).
     pub fn realization(&self, seed: u64, inputs: &[ensemble::Input], strip_tables: bool) -> Result<Coupled, Error> {
-        let mut spec = self.spec.clone();
-        if let Some(w) = spec.waves.as_mut() {
-            w.seed = seed;
-        }
-        for x in inputs {
-            ensemble::apply_input(&mut spec, &x.key, x.value);
-        }
+        let spec = self.realization_spec(seed, inputs);
         let waves = sea::sea(&spec, &self.system.env, &self.path)?;
         platform::resolve_coupled(
             &spec,
@@ -108,6 +104,29 @@ impl Case {
                 "add [platform], e.g. as cases/oc3_lc3.toml",
             )
         })
+    }
+}
+
+impl Case {
+    /// The case's spec with the wave seed `seed` and the drawn `inputs` applied.
+    fn realization_spec(&self, seed: u64, inputs: &[ensemble::Input]) -> CaseFile {
+        let mut spec = self.spec.clone();
+        if let Some(w) = spec.waves.as_mut() {
+            w.seed = seed;
+        }
+        for x in inputs {
+            ensemble::apply_input(&mut spec, &x.key, x.value);
+        }
+        spec
+    }
+
+    /// The sea and the prescribed motion of a realization of a case without a platform, as
+    /// [`Case::realization`] gives a coupled one's: an RAO-driven motion follows its own sea.
+    pub fn prescribed_realization(&self, seed: u64, inputs: &[ensemble::Input]) -> Result<(Waves, Motion), Error> {
+        let spec = self.realization_spec(seed, inputs);
+        let waves = sea::sea(&spec, &self.system.env, &self.path)?;
+        let motion = super::motion::resolve_motion(&spec, &self.path, &waves)?;
+        Ok((waves, motion))
     }
 }
 

@@ -27,6 +27,8 @@ pub mod overrides;
 pub mod platform;
 pub mod plausibility;
 pub mod potential;
+pub mod rao;
+pub mod rao_csv;
 pub mod sea;
 pub mod spec;
 pub mod validate;

@@ -58,6 +58,13 @@ pub fn coefficients(p: &PotentialSpec, env: &Environment, file: &Path, dt: f64) 
         a_inf: moved(&radiation.a_inf),
         c_hst: moved(&hst.c),
         memory,
+        radiation: Radiation {
+            added_mass: radiation.added_mass.iter().map(moved).collect(),
+            damping: radiation.damping.iter().map(moved).collect(),
+            a_inf: moved(&radiation.a_inf),
+            a_zero: moved(&radiation.a_zero),
+            omega: radiation.omega,
+        },
         excitation: moved_excitation(excitation, &j),
         drift,
         origin,

@@ -25,7 +25,8 @@ pub fn validate(spec: CaseFile, file: &Path) -> Result<Case, Error> {
     let env = environment(&spec, file)?;
     let seabed = seabed(&spec, file)?;
     line_types(&spec, file)?;
-    let motion = resolve_motion(&spec, file)?;
+    let sea = sea::sea(&spec, &env, file)?;
+    let motion = resolve_motion(&spec, file, &sea)?;
     let i = &spec.initial;
     let pose0 = if spec.platform.is_some() {
         Pose::from_dofs_deg([i.surge, i.sway, i.heave, i.roll, i.pitch, i.yaw])
@@ -38,7 +39,6 @@ pub fn validate(spec: CaseFile, file: &Path) -> Result<Case, Error> {
     let mooring = choose_mooring_step(&system, &pose0, sim, file, &mut notes)?;
     let statics = statics(&spec, file)?;
     let output = super::output::resolve(&spec.output, &system, spec.simulation.output_dt, file)?;
-    let sea = sea::sea(&spec, &env, file)?;
     let coupled = resolve_coupled(&spec, &env, file, sea.clone(), true, None)?;
     validate_ensemble(&spec, file)?;
     check_vary_targets(&spec, file)?;

@@ -6,31 +6,50 @@ use super::channels::{Frame, Layout};
 use super::driver::{fairleads, Driver};
 use crate::backend::LineBackend;
 use crate::case::Case;
-use crate::motion::Pose;
+use crate::motion::{Motion, Pose};
 use crate::vec3::V3;
+use crate::waves::Waves;
 use crate::Error;
 
-/// One realization of a case whose platform follows `[motion]`.
+/// Realizations of a case whose platform follows a prescribed motion, each in its own sea (one:
+/// the case's `[motion]` in its `[waves]`; an ensemble: each realization's RAO-driven motion in
+/// its own sea).
 pub struct Prescribed<'a> {
     case: &'a Case,
+    /// Per realization its motion and its sea.
+    members: Vec<(&'a Motion, &'a Waves)>,
     layout: Layout,
     backend: Box<dyn LineBackend + 'a>,
     from: Vec<V3>,
     to: Vec<V3>,
-    dofs: [f64; 6],
+    dofs: Vec<[f64; 6]>,
     steps_done: usize,
 }
 
 impl<'a> Prescribed<'a> {
     /// At t = 0, the lines of `backend` in their static shape at the motion's initial pose.
     pub fn new(case: &'a Case, backend: Box<dyn LineBackend + 'a>) -> Prescribed<'a> {
+        Prescribed::batch(case, vec![(&case.motion, &case.sea)], backend)
+    }
+
+    /// At t = 0, one realization per entry of `members` (its motion, its sea), the lines of
+    /// `backend` (one realization each, in order) at their static shape.
+    pub fn batch(
+        case: &'a Case,
+        members: Vec<(&'a Motion, &'a Waves)>,
+        backend: Box<dyn LineBackend + 'a>,
+    ) -> Prescribed<'a> {
         let n_lines = case.system.lines.len();
-        let dofs = case.motion.dofs_at(0.0);
-        let mut from = vec![V3::ZERO; n_lines];
-        fairleads(case, &Pose::from_dofs_deg(dofs), &mut from);
+        let dofs: Vec<[f64; 6]> = members.iter().map(|(m, _)| m.dofs_at(0.0)).collect();
+        let mut from = vec![V3::ZERO; dofs.len() * n_lines];
+        for (d, f) in dofs.iter().zip(from.chunks_mut(n_lines.max(1))) {
+            fairleads(case, &Pose::from_dofs_deg(*d), f);
+        }
+        let waves = members.iter().any(|(_, w)| !w.components.is_empty());
         Prescribed {
             case,
-            layout: Layout::prescribed(&case.system, !case.sea.components.is_empty()),
+            layout: Layout::prescribed(&case.system, waves),
+            members,
             backend,
             to: from.clone(),
             from,
@@ -46,7 +65,7 @@ impl Driver for Prescribed<'_> {
     }
 
     fn realizations(&self) -> usize {
-        1
+        self.members.len()
     }
 
     fn steps_done(&self) -> usize {
@@ -61,20 +80,25 @@ impl Driver for Prescribed<'_> {
         let case = self.case;
         let t0 = self.steps_done as f64 * case.dt;
         let t1 = (self.steps_done + 1) as f64 * case.dt;
-        let dofs = case.motion.dofs_at(t1);
-        fairleads(case, &Pose::from_dofs_deg(dofs), &mut self.to);
+        let n_lines = case.system.lines.len().max(1);
+        for (((m, _), d), to) in self.members.iter().zip(&mut self.dofs).zip(self.to.chunks_mut(n_lines)) {
+            *d = m.dofs_at(t1);
+            fairleads(case, &Pose::from_dofs_deg(*d), to);
+        }
         self.backend.step(t0, &self.from, &self.to)?;
         std::mem::swap(&mut self.from, &mut self.to);
-        self.dofs = dofs;
         self.steps_done += 1;
         Ok(())
     }
 
-    fn frame(&self, _r: usize) -> Frame<'_> {
+    fn frame(&self, r: usize) -> Frame<'_> {
+        let n_lines = self.case.system.lines.len();
         Frame {
-            forces: self.backend.end_forces(),
-            dofs: self.dofs,
-            wave_elevation: self.case.sea.elevation(0.0, 0.0, self.steps_done as f64 * self.case.dt),
+            forces: &self.backend.end_forces()[r * n_lines..(r + 1) * n_lines],
+            dofs: self.dofs[r],
+            wave_elevation: self.members[r]
+                .1
+                .elevation(0.0, 0.0, self.steps_done as f64 * self.case.dt),
             thrust: 0.0,
             rotor_rpm: 0.0,
         }

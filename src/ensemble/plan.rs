@@ -10,7 +10,9 @@
 
 use crate::case::spec::{FatigueSpec, VarySpec};
 use crate::case::{Case, Coupled, Input};
+use crate::motion::Motion;
 use crate::stats::fatigue::TnCurve;
+use crate::waves::Waves;
 use crate::Error;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -120,7 +122,24 @@ pub struct Member {
     pub index: usize,
     pub seed: u64,
     pub inputs: Vec<Input>,
-    pub coupled: Coupled,
+    pub floating: Floating,
+}
+
+/// A realization's platform in its sea: coupled, or following a prescribed motion (RAO-driven:
+/// its own motion in its own sea).
+pub enum Floating {
+    Coupled(Coupled),
+    Prescribed { motion: Motion, waves: Waves },
+}
+
+impl Floating {
+    /// The realization's sea.
+    pub fn waves(&self) -> &Waves {
+        match self {
+            Floating::Coupled(cp) => &cp.waves,
+            Floating::Prescribed { waves, .. } => waves,
+        }
+    }
 }
 
 impl Ensemble {
@@ -128,14 +147,7 @@ impl Ensemble {
     pub fn load(path: &Path, sets: &[String]) -> Result<Ensemble, Error> {
         let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
         let base = Case::from_str(&text, path, sets)?;
-        if base.coupled.is_none() {
-            return Err(Error::input(
-                path,
-                "platform",
-                "is missing: an ensemble runs the coupled floating system in random seas",
-                "add [platform] (and [waves], kind = \"jonswap\"), e.g. as cases/oc3_lc3.toml",
-            ));
-        }
+        refuse_impulsive_starts(&base, path)?;
         let spec = &base.spec;
         crate::case::validate_ensemble_record(spec, path)?;
         let stats_from = spec.ensemble.stats_from;
@@ -203,12 +215,37 @@ impl Ensemble {
     pub fn member(&self, i: usize, strip_tables: bool) -> Result<Member, Error> {
         let seed = realization_seed(self.plan.base_seed, i);
         let inputs = draw_inputs(&self.plan.vary, seed);
-        let coupled = self.base.realization(seed, &inputs, strip_tables)?;
+        let floating = if self.base.coupled.is_some() {
+            Floating::Coupled(self.base.realization(seed, &inputs, strip_tables)?)
+        } else {
+            let (waves, motion) = self.base.prescribed_realization(seed, &inputs)?;
+            Floating::Prescribed { motion, waves }
+        };
         Ok(Member {
             index: i,
             seed,
             inputs,
-            coupled,
+            floating,
         })
     }
+}
+
+/// Refuses a prescribed-motion ensemble whose realizations would not start from the one static
+/// state they share: RAO-driven motion in an unramped sea starts each at its own wave offset,
+/// with a jump in velocity.
+fn refuse_impulsive_starts(base: &Case, path: &Path) -> Result<(), Error> {
+    if base.coupled.is_none()
+        && matches!(base.motion, Motion::Rao(_))
+        && base.sea.ramp <= 0.0
+        && !base.sea.components.is_empty()
+    {
+        return Err(Error::input(
+            path,
+            "waves.ramp",
+            "is 0 for an ensemble of RAO-driven motion: each realization would start at its own wave offset, \
+             its velocity jumping, from the static state they share",
+            "set waves.ramp, e.g. 20 (s), so every realization starts at rest at the mean offset",
+        ));
+    }
+    Ok(())
 }

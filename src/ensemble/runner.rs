@@ -4,11 +4,14 @@
 
 use super::doc::WallSplit;
 use super::files::{record_path, series_dir, write_json};
-use super::plan::{Ensemble, Member};
+use super::plan::{Ensemble, Floating, Member};
 use super::record::{Accumulator, Record};
+use crate::backend::LineBackend;
+use crate::case::Case;
 use crate::drive::coupled::CoupledBatch;
 use crate::drive::factory::{self, Water};
-use crate::drive::{channels::Layout, run_loop, Driver, Row, Rows};
+use crate::drive::prescribed::Prescribed;
+use crate::drive::{run_loop, Driver, Row, Rows};
 use crate::gpu::backend::GpuOptions;
 use crate::gpu::{GpuContext, Precision};
 use crate::output::SeriesWriter;
@@ -82,8 +85,8 @@ struct Sink {
 }
 
 impl Sink {
-    fn new(ens: &Ensemble, dir: &Path, i: usize, keep: bool) -> Result<Sink, Error> {
-        let names = Layout::coupled(&ens.base.system).names().to_vec();
+    fn new(ens: &Ensemble, names: &[String], dir: &Path, i: usize, keep: bool) -> Result<Sink, Error> {
+        let names = names.to_vec();
         let series = if keep {
             let d = series_dir(dir, i);
             std::fs::create_dir_all(&d).map_err(|e| Error::io(&d, e))?;
@@ -178,15 +181,14 @@ pub fn run_cpu(
     split: &std::sync::Mutex<WallSplit>,
 ) -> Result<Record, Error> {
     let case = &ens.base;
-    let cp = &m.coupled;
-    let mut backend = factory::cpu_backend(case, st, 1, Water::One(&cp.waves))?;
+    let mut backend = factory::cpu_backend(case, st, 1, Water::One(m.floating.waves()))?;
     backend.set_serial();
-    let mut batch = CoupledBatch::new(case, vec![cp], backend);
-    let mut sink = Sink::new(ens, dir, m.index, keep)?;
+    let mut batch = driver(case, &[m], backend);
+    let mut sink = Sink::new(ens, batch.layout().names(), dir, m.index, keep)?;
     let mut reported = 0;
     let mut records = 0.0;
     let failure = run_loop(
-        &mut batch,
+        batch.as_mut(),
         case,
         Rows::EveryStep,
         &mut |r| timed(&mut records, || sink.push(r)),
@@ -197,7 +199,7 @@ pub fn run_cpu(
             }
         },
     )?;
-    let t = batch.timings;
+    let t = batch.timings().unwrap_or_default();
     if let Ok(mut s) = split.lock() {
         s.add(&WallSplit {
             platform: t.platform,
@@ -211,6 +213,28 @@ pub fn run_cpu(
     write_json(&record_path(dir, m.index), &rec)?;
     progress.update(case.coupling_steps().saturating_sub(reported), 1);
     Ok(rec)
+}
+
+/// The driver of `members` (all coupled, or all prescribed) on `backend`.
+fn driver<'a>(case: &'a Case, members: &[&'a Member], backend: Box<dyn LineBackend + 'a>) -> Box<dyn Driver + 'a> {
+    let coupled: Vec<_> = members
+        .iter()
+        .filter_map(|m| match &m.floating {
+            Floating::Coupled(cp) => Some(cp),
+            Floating::Prescribed { .. } => None,
+        })
+        .collect();
+    if coupled.len() == members.len() {
+        return Box::new(CoupledBatch::new(case, coupled, backend));
+    }
+    let prescribed = members
+        .iter()
+        .filter_map(|m| match &m.floating {
+            Floating::Prescribed { motion, waves } => Some((motion, waves)),
+            Floating::Coupled(_) => None,
+        })
+        .collect();
+    Box::new(Prescribed::batch(case, prescribed, backend))
 }
 
 /// `f()`, its wall time added to `seconds`.
@@ -242,7 +266,7 @@ pub fn run_gpu_batch(
     let mut live: Vec<&Member> = members.iter().collect();
     let mut bytes = 0;
     while !live.is_empty() {
-        let seas: Vec<&Waves> = live.iter().map(|m| &m.coupled.waves).collect();
+        let seas: Vec<&Waves> = live.iter().map(|m| m.floating.waves()).collect();
         let opts = GpuOptions {
             precision,
             groups,
@@ -250,12 +274,13 @@ pub fn run_gpu_batch(
         };
         let backend = factory::gpu_backend(case, st, live.len(), Water::Each(&seas), ctx.clone(), opts)?;
         bytes = backend.bytes_per_realization();
-        let mut batch = CoupledBatch::new(case, live.iter().map(|m| &m.coupled).collect(), Box::new(backend));
+        let mut batch = driver(case, &live, Box::new(backend));
+        let names = batch.layout().names().to_vec();
         let mut sinks: Vec<Sink> = live
             .iter()
-            .map(|m| Sink::new(ens, dir, m.index, keep.contains(&m.index)))
+            .map(|m| Sink::new(ens, &names, dir, m.index, keep.contains(&m.index)))
             .collect::<Result<_, _>>()?;
-        let (failure, reported) = step_batch(&mut batch, case, &mut sinks, progress, split)?;
+        let (failure, reported) = step_batch(batch.as_mut(), case, &mut sinks, progress, split)?;
         let simulated = batch.steps_done() as f64 * case.dt;
         match failure {
             Some(e) => {
@@ -290,8 +315,8 @@ pub fn run_gpu_batch(
 /// progress bar, and adds its time split to `split`. Returns the failure, if one stopped it, and
 /// the coupling steps reported to the progress bar.
 fn step_batch(
-    batch: &mut CoupledBatch<'_>,
-    case: &crate::case::Case,
+    batch: &mut dyn Driver,
+    case: &Case,
     sinks: &mut [Sink],
     progress: &Progress,
     split: &mut WallSplit,
@@ -311,7 +336,10 @@ fn step_batch(
             }
         },
     )?;
-    let (t, d) = (batch.timings, batch.backend.device_timings().unwrap_or_default());
+    let (t, d) = (
+        batch.timings().unwrap_or_default(),
+        batch.backend().device_timings().unwrap_or_default(),
+    );
     split.add(&WallSplit {
         platform: t.platform,
         records,

@@ -1,5 +1,10 @@
 //! Platform pose and prescribed motion of the platform reference point (docs/theory.md section 2 for the
-//! Cardan angles; T_gb is [`crate::platform::rigid_body::t_gb`]).
+//! Cardan angles; T_gb is [`crate::platform::rigid_body::t_gb`]): sinusoids, a table, or the
+//! response of displacement RAOs to the case's sea ([`rao`]).
+
+pub mod rao;
+
+pub use rao::RaoMotion;
 
 use crate::platform::rigid_body::t_gb;
 use crate::vec3::V3;
@@ -53,7 +58,8 @@ impl Pose {
     }
 }
 
-/// One sinusoidal degree of freedom: `amplitude sin(2 pi t / period + phase)`.
+/// One sinusoidal degree of freedom: `r(t) amplitude sin(2 pi t / period + phase)`, with the
+/// start ramp r of [`ramp_factor`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Sinusoid {
     /// Amplitude [m] or [deg].
@@ -62,16 +68,32 @@ pub struct Sinusoid {
     pub period: f64,
     /// Phase [deg].
     pub phase: f64,
+    /// Ramp time [s]; 0 for none (the motion starts at full amplitude, its velocity jumping at
+    /// t = 0 unless the phase is -90 deg).
+    pub ramp: f64,
 }
 
 impl Sinusoid {
     fn at(&self, t: f64) -> f64 {
-        self.amplitude * (2.0 * std::f64::consts::PI * t / self.period + self.phase.to_radians()).sin()
+        let s = (2.0 * std::f64::consts::PI * t / self.period + self.phase.to_radians()).sin();
+        ramp_factor(self.ramp, t) * self.amplitude * s
+    }
+}
+
+/// The start ramp at `t` [s] for a ramp time `ramp` [s]: (1 - cos(pi t / ramp)) / 2 before it, 1
+/// after, and 1 throughout for `ramp` = 0. The same as the sea's ([`crate::waves::Waves::ramp_factor`]):
+/// a ramped displacement r(t) x(t) starts at rest, its velocity r' x + r x' zero at t = 0, and
+/// reaches x(t) with no jump at t = ramp.
+pub fn ramp_factor(ramp: f64, t: f64) -> f64 {
+    if ramp > 0.0 && t < ramp {
+        0.5 * (1.0 - (std::f64::consts::PI * t.max(0.0) / ramp).cos())
+    } else {
+        1.0
     }
 }
 
 /// Prescribed motion of the platform reference point.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub enum Motion {
     /// The platform stays at its reference position.
     Fixed,
@@ -80,6 +102,8 @@ pub enum Motion {
     /// Linear interpolation in a table: `time` increasing [s], `values` surge..yaw [m, deg]. Held
     /// constant outside the table.
     Table { time: Vec<f64>, values: Vec<[f64; 6]> },
+    /// The response of displacement RAOs to the case's sea, plus a mean offset and slow drift.
+    Rao(Box<RaoMotion>),
 }
 
 impl Motion {
@@ -96,27 +120,27 @@ impl Motion {
                 }
                 d
             }
-            Motion::Table { time, values } => {
-                let i = time.partition_point(|&ti| ti <= t);
-                if i == 0 {
-                    return values[0];
-                }
-                if i >= time.len() {
-                    return values[time.len() - 1];
-                }
-                let s = (t - time[i - 1]) / (time[i] - time[i - 1]);
-                let mut d = [0.0; 6];
-                for k in 0..6 {
-                    d[k] = values[i - 1][k] + s * (values[i][k] - values[i - 1][k]);
-                }
-                d
-            }
+            Motion::Table { time, values } => table_at(time, values, t),
+            Motion::Rao(r) => r.dofs_at(t),
         }
     }
 
     pub fn pose_at(&self, t: f64) -> Pose {
         Pose::from_dofs_deg(self.dofs_at(t))
     }
+}
+
+/// Linear interpolation in a table of `time` (increasing) and `values`, held outside it.
+pub(crate) fn table_at(time: &[f64], values: &[[f64; 6]], t: f64) -> [f64; 6] {
+    let i = time.partition_point(|&ti| ti <= t);
+    if i == 0 {
+        return values[0];
+    }
+    if i >= time.len() {
+        return values[time.len() - 1];
+    }
+    let s = (t - time[i - 1]) / (time[i] - time[i - 1]);
+    std::array::from_fn(|k| values[i - 1][k] + s * (values[i][k] - values[i - 1][k]))
 }
 
 #[cfg(test)]
@@ -165,6 +189,7 @@ mod tests {
             amplitude: 5.0,
             period: 10.0,
             phase: 90.0,
+            ramp: 0.0,
         };
         let m = Motion::Sinusoid([Some(s), None, None, None, None, None]);
         assert!((m.dofs_at(0.0)[0] - 5.0).abs() < 1e-12);

@@ -14,7 +14,7 @@ use crate::hydro::drift::DriftSea;
 use crate::hydro::excitation::{ExcitationSea, Phasors};
 use crate::hydro::radiation::{Convolution, RadiationKernel};
 use crate::hydro::state_space::{DiscreteStateSpace, StateSpaceState};
-use crate::hydro::{DriftQtf, Excitation};
+use crate::hydro::{DriftQtf, Excitation, Radiation};
 use crate::waves::Waves;
 use nalgebra::{Matrix6, Vector3, Vector6};
 use std::sync::Arc;
@@ -48,6 +48,9 @@ pub struct Coefficients {
     /// Hydrostatic restoring of the `.hst` file about O_t [N/m, N, N m/rad] (added to C_hs).
     pub c_hst: Matrix6<f64>,
     pub memory: Memory,
+    /// The frequency-domain radiation A(ω), B(ω) about O_t, for the linear response
+    /// ([`super::frequency`]).
+    pub radiation: Radiation,
     /// First-order excitation per unit amplitude about the WAMIT origin.
     pub excitation: Excitation,
     /// The QTF diagonal and how it is used; `None`: no slow drift.

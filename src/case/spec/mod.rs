@@ -372,7 +372,7 @@ pub const DEFAULT_SEGMENTS: i64 = 20;
 #[derive(Clone, Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct MotionSpec {
-    /// "sinusoid" or "table". Required.
+    /// "sinusoid", "table" or "rao". Required.
     pub kind: String,
     /// Sinusoids per degree of freedom ([m] for surge, sway, heave; [deg] for roll, pitch, yaw).
     pub surge: Option<SinusoidSpec>,
@@ -382,8 +382,22 @@ pub struct MotionSpec {
     pub pitch: Option<SinusoidSpec>,
     pub yaw: Option<SinusoidSpec>,
     /// CSV table for kind = "table": columns time,surge,sway,heave,roll,pitch,yaw [s, m, deg];
-    /// relative to the case file.
+    /// for kind = "rao", the RAOs: a WAMIT `.4` file or a CSV (docs/rao.md). Relative to the
+    /// case file.
     pub file: Option<String>,
+    /// Ramp time of every sinusoid [s] (each DOF's own `ramp` overrides it). Default 0: none.
+    pub ramp: Option<f64>,
+    /// WAMIT's length scale ULEN of a `.4` RAO file [m]. Default 1.
+    pub ulen: Option<f64>,
+    /// The phase convention of a CSV RAO file: "lead" (WAMIT's, x = |R| a cos(wt + phase), the
+    /// default) or "lag" (OrcaFlex's, x = |R| a cos(wt - phase)).
+    pub phase: Option<String>,
+    /// The mean offset of an RAO-driven motion: surge, sway, heave [m], roll, pitch, yaw [deg].
+    /// Default zero.
+    pub mean: Option<[f64; 6]>,
+    /// A slow-drift motion table added to an RAO-driven motion: columns as `file` of kind
+    /// "table". Relative to the case file.
+    pub drift_file: Option<String>,
 }
 
 /// One sinusoidal degree of freedom: `amplitude sin(2 pi t / period + phase)`.
@@ -397,6 +411,9 @@ pub struct SinusoidSpec {
     /// Phase [deg]. Default 0.
     #[serde(default)]
     pub phase: f64,
+    /// Ramp time [s]: the sinusoid grows as (1 - cos(pi t / ramp)) / 2 before it, so the motion
+    /// starts at rest. Default `motion.ramp`, else 0 (none).
+    pub ramp: Option<f64>,
 }
 
 /// `[statics]`: dynamic relaxation.
