@@ -40,6 +40,10 @@ enum Cmd {
     /// with the deck line and entry it came from, and a header listing what the deck asks for that
     /// vfmoor reads differently or does not carry over. The case written loads to the deck's run.
     Convert(ConvertArgs),
+    /// Compute a platform case's displacement RAOs in the frequency domain (its mooring
+    /// linearised at the initial pose, without drag) and write them as the CSV that
+    /// `[motion] kind = "rao"` reads; print the natural periods.
+    Rao(RaoArgs),
     /// Merge ensemble shards (folders of `vfmoor ensemble` runs of the same case with disjoint
     /// --first/--realizations ranges) into the outputs one run would give.
     Merge(MergeArgs),
@@ -71,6 +75,7 @@ fn real_main() -> Result<()> {
         Cmd::Run(a) => run_case(a),
         Cmd::Ensemble(a) => ensemble(a),
         Cmd::Convert(a) => convert(a),
+        Cmd::Rao(a) => rao(a),
         Cmd::Merge(a) => merge(a),
         Cmd::Plot(a) => plot(a),
         Cmd::Bench(a) => bench(a),

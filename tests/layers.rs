@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 
 /// Layers, lowest first: physics and lines below the backends, below the case, below the
 /// drivers, below ensembles and benchmarks (and the CLI, `src/main.rs` and the commands it runs,
-/// `src/commands.rs`, above all: see [`CLI`]).
+/// `src/commands/`, above all: see [`CLI`]).
 const LAYERS: &[&[&str]] = &[
     &["error", "vec3"],
     &["physics"],

@@ -12,6 +12,9 @@ use vfmoor::gpu::Precision;
 use vfmoor::motion::Pose;
 use vfmoor::statics::Statics;
 
+mod rao;
+pub use rao::{rao, RaoArgs};
+
 /// The case a command reads, and its overrides.
 #[derive(clap::Args)]
 pub struct Input {
