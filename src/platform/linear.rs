@@ -4,7 +4,7 @@
 
 use super::model::PlatformModel;
 use super::rigid_body::{skew, t_gb};
-use nalgebra::{Matrix3, Matrix6};
+use nalgebra::{Matrix3, Matrix6, Vector6};
 
 /// Undamped natural periods of the linearised body.
 #[derive(Clone, Debug, PartialEq)]
@@ -30,9 +30,12 @@ impl PlatformModel {
         ms
     }
 
-    /// The restoring matrix at rest without the mooring: C_hs and the additional stiffness, plus
-    /// -dF/dtheta of gravity at the centre of mass and the constant buoyancy, by central
-    /// differences of 1e-6 rad (their loads are exact functions of the angles).
+    /// The restoring matrix at rest without the mooring, in the global frame (the frame of the
+    /// DOFs and of WAMIT's C): C_hs and the additional stiffness, plus -dF/dtheta of gravity at
+    /// the centre of mass and the constant buoyancy, by central differences of 1e-6 rad (their
+    /// loads are exact functions of the angles). The loads are the body-frame ones rotated back,
+    /// so a net vertical load at rest adds no surge-pitch term, and the weight's moment gives
+    /// WAMIT's C46 = m g x_g, C56 = m g y_g under yaw.
     pub fn restoring_at_rest(&self) -> Matrix6<f64> {
         let mut k = self.c_hs + self.k_extra;
         let h = 1e-6;
@@ -41,7 +44,9 @@ impl PlatformModel {
                 let mut a = [0.0; 3];
                 a[j - 3] = s * h;
                 let t = t_gb(a[0], a[1], a[2]);
-                self.gravity_load(&t) + self.buoyancy_load(&t)
+                let b = self.gravity_load(&t) + self.buoyancy_load(&t);
+                let (f, m) = (t.transpose() * b.fixed_rows::<3>(0), t.transpose() * b.fixed_rows::<3>(3));
+                Vector6::new(f.x, f.y, f.z, m.x, m.y, m.z)
             };
             let d = (load(1.0) - load(-1.0)) / (2.0 * h);
             for i in 0..6 {
