@@ -6,7 +6,7 @@ use super::driver::{initial_statics, run_loop, warn_statics, Driver, Row};
 use super::factory::{self, Water};
 use super::outputs::RunOutputs;
 use super::prescribed::Prescribed;
-use super::summary::{self, PlatformSummary, RunInfo, RunReport, RunStatus, RunSummary};
+use super::summary::{self, PlatformSummary, RunInfo, RunReport, RunStatus, RunSummary, StatsWindows};
 use crate::backend::BackendChoice;
 use crate::case::Case;
 use crate::gpu::Precision;
@@ -200,6 +200,10 @@ fn summarize(
     RunSummary {
         case: case.path.display().to_string(),
         stats_from: opts.stats_from,
+        windows: StatsWindows {
+            channels: [0.0, simulated],
+            steady: (!steady.is_empty()).then_some([opts.stats_from, simulated]),
+        },
         channels,
         steady,
         statics: st.lines.clone(),

@@ -90,6 +90,9 @@ pub struct RunSummary {
     pub case: String,
     /// Start of the `steady` window [s].
     pub stats_from: f64,
+    /// The time each block of statistics covers.
+    #[serde(default)]
+    pub windows: StatsWindows,
     /// Statistics of every channel over the whole record.
     pub channels: ChannelMap,
     /// The same from `stats_from` on.
@@ -100,6 +103,17 @@ pub struct RunSummary {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub platform: Option<PlatformSummary>,
     pub run: RunInfo,
+}
+
+/// The windows the statistics of `summary.json` cover, [start, end] [s] of the output rows
+/// they take in.
+#[derive(Clone, Debug, Default, Serialize, Deserialize, PartialEq)]
+pub struct StatsWindows {
+    /// Of `channels`: the whole record, from t = 0 (start-up transient and ramp included).
+    pub channels: [f64; 2],
+    /// Of `steady`: from `stats_from` (`vfmoor run --stats-from`) to the end; `None` when no
+    /// output row lies there.
+    pub steady: Option<[f64; 2]>,
 }
 
 /// Mass properties of the floating system about its reference point.
