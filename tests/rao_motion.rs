@@ -57,7 +57,11 @@ fn computed_raos_match_the_frequency_domain_reference() {
         let w = p["omega_rad_s"].as_f64().unwrap();
         let f = t.omega.iter().position(|&x| (x - w).abs() < 1e-6 * w).unwrap();
         for (hk, hv) in p["headings"].as_object().unwrap() {
-            let h = t.headings.iter().position(|&x| x == hk.parse::<f64>().unwrap()).unwrap();
+            let h = t
+                .headings
+                .iter()
+                .position(|&x| x == hk.parse::<f64>().unwrap())
+                .unwrap();
             let ours = &t.x[f * t.headings.len() + h];
             let re = &hv["rao"];
             let refx: Vec<Complex<f64>> = (0..6)
@@ -78,7 +82,11 @@ fn computed_raos_match_the_frequency_domain_reference() {
     let np = &r["natural_periods"];
     for dof in ["surge", "heave", "pitch"] {
         let tr = np[dof]["period_s"].as_f64().unwrap();
-        let near = got.natural_periods.iter().map(|t| (t - tr).abs() / tr).fold(f64::INFINITY, f64::min);
+        let near = got
+            .natural_periods
+            .iter()
+            .map(|t| (t - tr).abs() / tr)
+            .fold(f64::INFINITY, f64::min);
         println!("{dof}: reference {tr:.4} s, nearest of ours {near:.2e} off");
         // Measured 8.0e-8 (surge), 2.2e-9, 4.0e-8; tolerance 2.5e-7, 3x the largest.
         assert!(near < 2.5e-7, "{dof}: {near}");
@@ -177,7 +185,9 @@ fn jonswap_motion_spectra_follow_the_rao_squared_times_the_wave_spectrum() {
         let mut draws = vec![vec![]; bands.len()];
         for i in 0..24 {
             let m = ens.member(i, false).unwrap();
-            let Floating::Prescribed { motion, .. } = &m.floating else { panic!("prescribed") };
+            let Floating::Prescribed { motion, .. } = &m.floating else {
+                panic!("prescribed")
+            };
             let x: Vec<f64> = (0..n).map(|k| motion.dofs_at(t0 + k as f64 * dt)[d]).collect();
             let mean = x.iter().sum::<f64>() / n as f64;
             let x: Vec<f64> = x.iter().map(|v| v - mean).collect();

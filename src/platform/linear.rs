@@ -45,7 +45,10 @@ impl PlatformModel {
                 a[j - 3] = s * h;
                 let t = t_gb(a[0], a[1], a[2]);
                 let b = self.gravity_load(&t) + self.buoyancy_load(&t);
-                let (f, m) = (t.transpose() * b.fixed_rows::<3>(0), t.transpose() * b.fixed_rows::<3>(3));
+                let (f, m) = (
+                    t.transpose() * b.fixed_rows::<3>(0),
+                    t.transpose() * b.fixed_rows::<3>(3),
+                );
                 Vector6::new(f.x, f.y, f.z, m.x, m.y, m.z)
             };
             let d = (load(1.0) - load(-1.0)) / (2.0 * h);
