@@ -126,7 +126,9 @@ pub struct Member {
 }
 
 /// A realization's platform in its sea: coupled, or following a prescribed motion (RAO-driven:
-/// its own motion in its own sea).
+/// its own motion in its own sea). One per realization, made once: its size is nothing against
+/// the run it starts.
+#[allow(clippy::large_enum_variant)]
 pub enum Floating {
     Coupled(Coupled),
     Prescribed { motion: Motion, waves: Waves },
