@@ -292,7 +292,7 @@ fn reset_peak() -> bool {
     std::fs::write("/proc/self/clear_refs", "5").is_ok()
 }
 
-/// Runs the coupled case as an ensemble of each size on each backend (and GPU precision and
+/// Runs the case (coupled or with a prescribed motion) as an ensemble of each size on each backend (and GPU precision and
 /// group count), side by side, through `vfmoor ensemble` itself (outputs into a scratch folder,
 /// removed after), `duration` simulated seconds per realization.
 #[allow(clippy::too_many_arguments)]

@@ -14,8 +14,8 @@
 //! 3. [`line`]: line parameters, batched state, the CPU stepping kernel, the catenary and the
 //!    stable step; [`kinematics`]: the water at the nodes; [`waves`]: Airy and JONSWAP seas;
 //!    [`hydro`]: potential-flow coefficients from WAMIT files and the loads built on them.
-//! 4. [`motion`]: the platform pose and prescribed motion; [`platform`]: the 6-DOF floating
-//!    platform; [`statics`]: the static solution; [`stats`]: rainflow, fatigue, Gumbel fits;
+//! 4. [`motion`]: the platform pose and prescribed motion, RAO-driven included; [`platform`]:
+//!    the 6-DOF floating platform and its linear frequency-domain response; [`statics`]: the static solution; [`stats`]: rainflow, fatigue, Gumbel fits;
 //!    [`output`]: streamed CSV, running statistics, atomic files; [`plot`]: PNG plots.
 //! 5. [`backend`]: the line-solver interface, its choices and the CPU backend; [`gpu`]: the GPU
 //!    backend (wgpu and WGSL).
@@ -25,7 +25,7 @@
 //!    output channels and `summary.json`.
 //! 8. [`ensemble`]: Monte Carlo ensembles; [`bench`]: throughput measurement.
 //!
-//! The command line (`src/main.rs`, each command run by its function in `src/commands.rs`) sits on
+//! The command line (`src/main.rs`, each command run by its function in `src/commands/`) sits on
 //! top.
 
 pub mod backend;

@@ -101,7 +101,7 @@ pub fn resolve(m: &MotionSpec, file: &Path, sea: &Waves) -> Result<Motion, Error
                 file,
                 "motion.file",
                 e,
-                "give RAOs at headings that bracket the waves' direction less the mean yaw",
+                "give RAOs at headings that bracket the waves' direction less the mean yaw, or a waves.direction inside them",
             )
         })
 }

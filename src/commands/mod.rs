@@ -390,9 +390,9 @@ pub struct BenchArgs {
     /// Print JSON rows instead of a table.
     #[arg(long)]
     json: bool,
-    /// Measure coupled ensembles instead (default case cases/oc3_lc3.toml): realization-seconds
-    /// per wall second for each --realizations size on each --backend, `--duration` simulated
-    /// seconds per realization.
+    /// Measure ensembles instead, coupled or with a prescribed (RAO-driven) motion (default case
+    /// cases/oc3_lc3.toml): realization-seconds per wall second for each --realizations size on
+    /// each --backend, `--duration` simulated seconds per realization.
     #[arg(long)]
     ensemble: bool,
     /// With --ensemble: comma-separated realization groups per GPU batch to compare (the
@@ -404,7 +404,7 @@ pub struct BenchArgs {
     sets: Vec<String>,
 }
 
-/// `vfmoor bench`: coupled ensembles with `--ensemble`, else the stepping loop.
+/// `vfmoor bench`: ensembles (coupled or prescribed) with `--ensemble`, else the stepping loop.
 pub fn bench(a: BenchArgs) -> Result<()> {
     if a.ensemble {
         bench_ensembles(a)
@@ -433,7 +433,7 @@ fn bench_ensembles(a: BenchArgs) -> Result<()> {
         println!("{}", serde_json::to_string_pretty(&rows)?);
     } else {
         println!(
-            "{}: coupled ensembles, {} s simulated per realization",
+            "{}: ensembles, {} s simulated per realization",
             case.display(),
             a.duration
         );

@@ -3,13 +3,14 @@
 //! k mooring substeps.
 
 use super::channels::{Frame, Layout};
-use super::driver::{fairleads, Driver};
+use super::driver::{fairleads, CoupledTimings, Driver};
 use crate::backend::LineBackend;
 use crate::case::Case;
 use crate::motion::{Motion, Pose};
 use crate::vec3::V3;
 use crate::waves::Waves;
 use crate::Error;
+use std::time::Instant;
 
 /// Realizations of a case whose platform follows a prescribed motion, each in its own sea (one:
 /// the case's `[motion]` in its `[waves]`; an ensemble: each realization's RAO-driven motion in
@@ -24,6 +25,8 @@ pub struct Prescribed<'a> {
     to: Vec<V3>,
     dofs: Vec<[f64; 6]>,
     steps_done: usize,
+    /// Wall time of the motions (`platform`) and of the lines (`mooring`).
+    timings: CoupledTimings,
 }
 
 impl<'a> Prescribed<'a> {
@@ -55,6 +58,7 @@ impl<'a> Prescribed<'a> {
             from,
             dofs,
             steps_done: 0,
+            timings: CoupledTimings::default(),
         }
     }
 }
@@ -81,14 +85,22 @@ impl Driver for Prescribed<'_> {
         let t0 = self.steps_done as f64 * case.dt;
         let t1 = (self.steps_done + 1) as f64 * case.dt;
         let n_lines = case.system.lines.len().max(1);
+        let tm = Instant::now();
         for (((m, _), d), to) in self.members.iter().zip(&mut self.dofs).zip(self.to.chunks_mut(n_lines)) {
             *d = m.dofs_at(t1);
             fairleads(case, &Pose::from_dofs_deg(*d), to);
         }
+        let tl = Instant::now();
+        self.timings.platform += (tl - tm).as_secs_f64();
         self.backend.step(t0, &self.from, &self.to)?;
+        self.timings.mooring += tl.elapsed().as_secs_f64();
         std::mem::swap(&mut self.from, &mut self.to);
         self.steps_done += 1;
         Ok(())
+    }
+
+    fn timings(&self) -> Option<CoupledTimings> {
+        Some(self.timings)
     }
 
     fn frame(&self, r: usize) -> Frame<'_> {

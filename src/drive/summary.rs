@@ -158,8 +158,9 @@ pub struct RunInfo {
     /// Wall time of the static solution, then of the time loop [s].
     pub static_wall_seconds: f64,
     pub wall_seconds: f64,
-    /// Coupled runs: the platform steps, the part of them in the Morison strips, the lines, and
-    /// the part of those in the water kinematics [s].
+    /// Wall time of the platform steps (a prescribed motion: of evaluating the motion), the part
+    /// of them in the Morison strips, the lines, and the part of those in the water kinematics
+    /// [s].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub platform_wall_seconds: Option<f64>,
     #[serde(default, skip_serializing_if = "Option::is_none")]

@@ -188,7 +188,7 @@ pub(crate) fn heading_bracket(headings: &[f64], beta: f64) -> Result<(usize, usi
     if b > h1 + HEADING_TOL {
         return Err(format!(
             "the waves reach the body at heading {beta:.3} deg (their direction less the body's yaw), \
-             outside the WAMIT table's headings {h0} to {h1} deg; run WAMIT with that heading"
+             outside the table's headings {h0} to {h1} deg"
         ));
     }
     Ok(bracket(headings, b.clamp(h0, h1)))
