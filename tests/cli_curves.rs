@@ -1,5 +1,5 @@
-//! The command line's stiffness matrix and offset curve: `vfmoor stiffness` against MoorPy,
-//! `vfmoor offsets` with its table, JSON and PNG.
+//! The command line's stiffness matrix, offset curve and RAOs: `vfmoor stiffness` against
+//! MoorPy, `vfmoor offsets` with its table, JSON and PNG, `vfmoor rao` with its table.
 
 mod common;
 use common::*;
@@ -68,4 +68,38 @@ fn offsets_prints_the_curve_writes_the_png_and_refuses_a_bad_range() {
         !ok && err.contains("--surge `5:-5:1`") && err.contains("FROM <= TO"),
         "{err}"
     );
+}
+
+/// `vfmoor rao` writes the CSV `[motion] kind = "rao"` reads and prints the natural periods: the
+/// heave period of the VolturnUS-S at its static equilibrium against the reference's 20.445 s
+/// at the undisplaced pose (`tests/data/volturnus_rao.json`; the mooring's heave stiffness is a
+/// hundredth of the water plane's: measured 20.44 s, 0.005 s off as printed; tolerance 0.015 s).
+#[test]
+fn rao_writes_the_table_and_prints_the_natural_periods() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("rao.csv");
+    let (ok, stdout, err) = vfmoor(&["rao", "cases/iea15_volturnus.toml", "--out", out.to_str().unwrap()]);
+    assert!(ok, "{err}");
+    println!("{stdout}");
+    let line = stdout.lines().find(|l| l.contains("natural periods")).unwrap();
+    let periods: Vec<f64> = line
+        .rsplit(": ")
+        .next()
+        .unwrap()
+        .split(", ")
+        .map(|t| t.parse().unwrap())
+        .collect();
+    let heave = periods.iter().copied().find(|t| (t - 20.445).abs() < 0.5).unwrap();
+    assert!((heave - 20.445).abs() < 0.015, "{heave}");
+    let (h, rows) = read_csv(&out);
+    assert_eq!(h.len(), 14);
+    assert_eq!(rows.len(), 100 * 37, "every WAMIT frequency at every heading");
+    let (ok, _, err) = vfmoor(&[
+        "check",
+        "cases/iea15_volturnus_rao.toml",
+        "--quiet",
+        "--set",
+        &format!("motion.file=\"{}\"", out.display()),
+    ]);
+    assert!(ok, "{err}");
 }
