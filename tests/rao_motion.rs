@@ -130,9 +130,10 @@ fn a_regular_wave_moves_the_platform_as_the_closed_form() {
         }
     }
     println!("worst difference from the closed form {worst:.3e} m or deg");
-    // Round-off of the sum (the run and this test read the same digits of the CSV): measured
-    // 1.7e-15; tolerance 5e-15, 3x.
-    assert!(worst < 5e-15, "{worst}");
+    // Round-off (the run and this test read the same digits of the CSV; the run advances the
+    // components' phasors by complex products, 1500 steps here): measured 5.9e-15; tolerance
+    // 1.8e-14, 3x.
+    assert!(worst < 1.8e-14, "{worst}");
 }
 
 /// |R(ω)|² by complex-linear interpolation in the table (as the table is defined).

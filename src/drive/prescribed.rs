@@ -6,6 +6,7 @@ use super::channels::{Frame, Layout};
 use super::driver::{fairleads, CoupledTimings, Driver};
 use crate::backend::LineBackend;
 use crate::case::Case;
+use crate::hydro::excitation::Phasors;
 use crate::motion::{Motion, Pose};
 use crate::vec3::V3;
 use crate::waves::Waves;
@@ -27,6 +28,8 @@ pub struct Prescribed<'a> {
     steps_done: usize,
     /// Wall time of the motions (`platform`) and of the lines (`mooring`).
     timings: CoupledTimings,
+    /// Per realization, for an RAO-driven motion, its sea's phasors at the next step's end.
+    phasors: Vec<Option<Phasors>>,
 }
 
 impl<'a> Prescribed<'a> {
@@ -49,6 +52,13 @@ impl<'a> Prescribed<'a> {
             fairleads(case, &Pose::from_dofs_deg(*d), f);
         }
         let waves = members.iter().any(|(_, w)| !w.components.is_empty());
+        let phasors = members
+            .iter()
+            .map(|(m, _)| match m {
+                Motion::Rao(r) => Some(r.phasors(case.dt, case.dt)),
+                _ => None,
+            })
+            .collect();
         Prescribed {
             case,
             layout: Layout::prescribed(&case.system, waves),
@@ -59,6 +69,7 @@ impl<'a> Prescribed<'a> {
             dofs,
             steps_done: 0,
             timings: CoupledTimings::default(),
+            phasors,
         }
     }
 }
@@ -86,8 +97,16 @@ impl Driver for Prescribed<'_> {
         let t1 = (self.steps_done + 1) as f64 * case.dt;
         let n_lines = case.system.lines.len().max(1);
         let tm = Instant::now();
-        for (((m, _), d), to) in self.members.iter().zip(&mut self.dofs).zip(self.to.chunks_mut(n_lines)) {
-            *d = m.dofs_at(t1);
+        let each = self.members.iter().zip(&mut self.phasors);
+        for (((m, p), d), to) in each.zip(&mut self.dofs).zip(self.to.chunks_mut(n_lines)) {
+            *d = match (m.0, p) {
+                (Motion::Rao(r), Some(p)) => {
+                    let d = r.dofs_at_phasors(p);
+                    p.advance();
+                    d
+                }
+                (m, _) => m.dofs_at(t1),
+            };
             fairleads(case, &Pose::from_dofs_deg(*d), to);
         }
         let tl = Instant::now();

@@ -14,7 +14,7 @@
 //! lowest frequency, zero above its highest, linear in heading.
 
 use super::table_at;
-use crate::hydro::excitation::ExcitationSea;
+use crate::hydro::excitation::{ExcitationSea, Phasors};
 use crate::hydro::Excitation;
 use crate::waves::Waves;
 
@@ -57,7 +57,23 @@ impl RaoMotion {
 
     /// The whole motion at `t` [s]: mean offset, slow drift and wave part [m, deg].
     pub fn dofs_at(&self, t: f64) -> [f64; 6] {
-        let w = self.wave_part(t);
+        self.with_wave_part(t, self.wave_part(t))
+    }
+
+    /// Phasors of this motion's sea from `t0` [s] by steps `h` [s], for [`RaoMotion::dofs_at_phasors`].
+    pub fn phasors(&self, t0: f64, h: f64) -> Phasors {
+        self.sea.phasors(t0, h)
+    }
+
+    /// The whole motion at the phasors' time: [`RaoMotion::dofs_at`] within round-off, one
+    /// complex multiply-add per component instead of a sine and a cosine.
+    pub fn dofs_at_phasors(&self, p: &Phasors) -> [f64; 6] {
+        let x = self.sea.load_at(p);
+        let w = std::array::from_fn(|d| if d < 3 { x[d] } else { x[d].to_degrees() });
+        self.with_wave_part(p.time(), w)
+    }
+
+    fn with_wave_part(&self, t: f64, w: [f64; 6]) -> [f64; 6] {
         let s = self
             .drift
             .as_ref()
@@ -93,6 +109,13 @@ mod tests {
             assert!((d[0] - closed(r[0])).abs() < 1e-12);
             assert!((d[2] - closed(r[2])).abs() < 1e-12);
             assert!((d[4] - closed(r[0] * 0.01).to_degrees()).abs() < 1e-12);
+        }
+        // The phasors give the same motion, step after step.
+        let mut p = m.phasors(0.5, 0.02);
+        for _ in 0..3000 {
+            let (a, b) = (m.dofs_at_phasors(&p), m.dofs_at(p.time()));
+            assert!((0..6).all(|d| (a[d] - b[d]).abs() < 1e-12));
+            p.advance();
         }
     }
 }
