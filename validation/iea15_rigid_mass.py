@@ -22,7 +22,8 @@ from pathlib import Path
 DATA = Path(__file__).resolve().parent.parent / "cases" / "data" / "iea15_umainesemi"
 ED = DATA / "IEA-15-240-RWT-UMaineSemi_ElastoDyn.dat"
 TOWER = DATA / "IEA-15-240-RWT-UMaineSemi_ElastoDyn_tower.dat"
-BLADE = DATA / "IEA-15-240-RWT" / "IEA-15-240-RWT_ElastoDyn_blade.dat"
+# The blade file where ElastoDyn's BldFile1 names it: ../IEA-15-240-RWT/, as in the repository.
+BLADE = DATA.parent / "IEA-15-240-RWT" / "IEA-15-240-RWT_ElastoDyn_blade.dat"
 
 
 def values(path):
