@@ -36,9 +36,10 @@ enum Cmd {
     /// DIR/plots/*.png. Each finished realization is kept in DIR/realizations/, so a killed run
     /// continues with --resume.
     Ensemble(EnsembleArgs),
-    /// Write the TOML case equivalent to a MoorDyn input deck (v1 or v2): each value commented
-    /// with the deck line and entry it came from, and a header listing what the deck asks for that
-    /// vfmoor reads differently or does not carry over. The case written loads to the deck's run.
+    /// Write the TOML case equivalent to a MoorDyn input deck (v1 or v2) or an OpenFAST model (.fst
+    /// with ElastoDyn, HydroDyn, SeaState and MoorDyn files): each value commented with the file,
+    /// line and entry it came from, and a header listing what the input asks for that vfmoor reads
+    /// differently or does not carry over. The case written loads to the input's run.
     Convert(ConvertArgs),
     /// Compute a platform case's displacement RAOs in the frequency domain (its mooring
     /// linearised at the initial pose, without drag) and write them as the CSV that

@@ -1,11 +1,13 @@
-//! Loading a case: the file as text (a TOML case, or a MoorDyn deck translated into the same
-//! tree), `--set` overrides on the tree, the typed [`CaseFile`] and its validation into a
-//! [`Case`]; and `vfmoor convert`, a deck as the equivalent TOML case.
+//! Loading a case: the file as text (a TOML case, or a MoorDyn deck or an OpenFAST model
+//! translated into the same tree), `--set` overrides on the tree, the typed [`CaseFile`] and its
+//! validation into a [`Case`]; and `vfmoor convert`, a deck or a model as the equivalent TOML
+//! case.
 
 use super::checks;
 use super::deck::{self, Translation};
 use super::ensemble;
 use super::model::{Case, Coupled};
+use super::openfast;
 use super::overrides;
 use super::platform;
 use super::sea;
@@ -51,8 +53,8 @@ impl Case {
         Ok(c)
     }
 
-    /// Reads, overrides (`key=value` strings) and validates a case file: TOML, or a MoorDyn
-    /// input deck (told by its content).
+    /// Reads, overrides (`key=value` strings) and validates a case file: TOML, a MoorDyn input
+    /// deck or an OpenFAST driver file (`.fst`), told by its content.
     pub fn load(path: &Path, sets: &[String]) -> Result<Case, Error> {
         let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
         Case::from_str(&text, path, sets)
@@ -60,6 +62,9 @@ impl Case {
 
     /// As [`Case::load`], from text; `path` names the file in messages and anchors relative paths.
     pub fn from_str(text: &str, path: &Path, sets: &[String]) -> Result<Case, Error> {
+        if openfast::is_fst(text) {
+            return from_fst(text, path, sets);
+        }
         if !deck::is_deck(text) {
             let mut table = parse_toml(text, path)?;
             apply_sets(&mut table, sets)?;
@@ -130,19 +135,60 @@ impl Case {
     }
 }
 
-/// A MoorDyn deck as the equivalent TOML case: the deck must load as a case (it is validated),
-/// and the TOML written loads to the same case.
+/// A MoorDyn deck or an OpenFAST model as the equivalent TOML case, written beside it (as
+/// [`convert_to`] with `out` = `path`).
 pub fn convert(text: &str, path: &Path) -> Result<String, Error> {
+    convert_to(text, path, path)
+}
+
+/// A MoorDyn deck or an OpenFAST model (`.fst`) read from `path` as the equivalent TOML case to
+/// be written at `out` (its paths relative to `out`): the input must load as a case (it is
+/// validated), and the TOML written loads to the same case.
+pub fn convert_to(text: &str, path: &Path, out: &Path) -> Result<String, Error> {
+    if openfast::is_fst(text) {
+        Case::from_str(text, path, &[])?;
+        return Ok(openfast::to_toml(&openfast::translate(text, path)?, path, out));
+    }
     if !deck::is_deck(text) {
         return Err(Error::input(
             path,
             "(file)",
-            "is not a MoorDyn input deck (no `---- SECTION ----` header lines, no MoorDyn title line)",
-            "give a MoorDyn v1 or v2 input file; a TOML case needs no conversion",
+            "is neither a MoorDyn input deck (no `---- SECTION ----` header lines, no MoorDyn title line) nor an \
+             OpenFAST driver file (no EDFile and HydroFile inputs)",
+            "give a MoorDyn v1 or v2 input file or an OpenFAST .fst file; a TOML case needs no conversion",
         ));
     }
     Case::from_str(text, path, &[])?;
     Ok(deck::to_toml(&deck::translate(text, path)?, path))
+}
+
+/// An OpenFAST model as a case: its translation overridden, typed and validated, with its notes
+/// (less those a `--set` makes moot) before the case's own.
+fn from_fst(text: &str, path: &Path, sets: &[String]) -> Result<Case, Error> {
+    let tr = openfast::translate(text, path)?;
+    let mut table = tr.table();
+    apply_sets(&mut table, sets)?;
+    let mut case = typed(table, path)
+        .and_then(|spec| validate::validate(spec, path))
+        .map_err(|e| blame_sets(tr.locate(e), sets))?;
+    let keys = set_keys(sets);
+    let mut notes: Vec<String> = tr
+        .notes
+        .iter()
+        .filter(|n| n.key.as_deref().is_none_or(|k| !keys.contains(&k)))
+        .map(openfast::Note::say)
+        .collect();
+    notes.append(&mut case.notes);
+    case.notes = notes;
+    Ok(case)
+}
+
+/// The keys the `--set`s give.
+fn set_keys(sets: &[String]) -> Vec<&str> {
+    sets.iter()
+        .filter_map(|s| s.split_once('='))
+        .map(|(k, _)| k.trim())
+        .collect()
 }
 
 fn parse_toml(text: &str, path: &Path) -> Result<toml::Table, Error> {
@@ -225,11 +271,7 @@ fn typed(table: toml::Table, path: &Path) -> Result<CaseFile, Error> {
 /// The deck's notes, less those a `--set` made moot, and the line types whose values look like
 /// a unit mistake (a deck's are taken as meant, so they are said, not refused).
 fn deck_notes(tr: &Translation, case: &Case, path: &Path, sets: &[String]) -> Vec<String> {
-    let set_keys: Vec<&str> = sets
-        .iter()
-        .filter_map(|s| s.split_once('='))
-        .map(|(k, _)| k.trim())
-        .collect();
+    let set_keys = set_keys(sets);
     let file = path.display();
     let mut out: Vec<String> = tr
         .notes

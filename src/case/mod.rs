@@ -1,9 +1,11 @@
-//! Case input: the TOML file ([`spec`]) or a MoorDyn input deck ([`deck`]), `--set` overrides
+//! Case input: the TOML file ([`spec`]), a MoorDyn input deck ([`deck`]) or an OpenFAST model
+//! ([`openfast`]), `--set` overrides
 //! ([`overrides`]), and the checks that turn it into a resolved [`Case`] (SI parameters, stable
 //! mooring step, motion, the floating system) with messages that name the file, the key and the
 //! fix.
 //!
-//! - [`load`]: reading a case (TOML or deck) and `vfmoor convert`; [`model`]: the resolved case;
+//! - [`load`]: reading a case (TOML, deck or `.fst`) and `vfmoor convert`; [`model`]: the resolved
+//!   case;
 //! - [`validate`]: the tables of a case, each by its own function, and the mooring step;
 //! - [`network`]: `[[points]]` and `[[lines]]` into the mooring system;
 //! - [`sea`]: the sea of `[waves]`; [`platform`]: the floating system of a coupled case;
@@ -22,6 +24,7 @@ pub mod members;
 pub mod model;
 pub mod motion;
 pub mod network;
+pub mod openfast;
 pub mod output;
 pub mod overrides;
 pub mod platform;
@@ -35,7 +38,7 @@ pub mod validate;
 
 pub use describe::describe;
 pub use ensemble::{validate_ensemble_record, Input, VARY_KEYS};
-pub use load::convert;
+pub use load::{convert, convert_to};
 pub use model::{Case, Coupled, MooringStep};
 pub use motion::read_motion_table;
 pub use validate::choose_mooring_step;

@@ -282,27 +282,37 @@ pub fn ensemble(a: EnsembleArgs) -> Result<()> {
 
 #[derive(clap::Args)]
 pub struct ConvertArgs {
-    /// MoorDyn input deck.
+    /// MoorDyn input deck, or OpenFAST driver file (`.fst`).
     deck: PathBuf,
     /// TOML case to write.
     #[arg(long)]
     out: PathBuf,
 }
 
-/// `vfmoor convert`: the TOML case of a deck, loaded back to check it.
+/// `vfmoor convert`: the TOML case of a deck or an OpenFAST model, loaded back to check it.
 pub fn convert(a: ConvertArgs) -> Result<()> {
     let (deck, out) = (&a.deck, &a.out);
     let text = std::fs::read_to_string(deck).with_context(|| format!("{}: cannot read", deck.display()))?;
-    let toml = vfmoor::case::convert(&text, deck)?;
+    let toml = vfmoor::case::convert_to(&text, deck, out)?;
     std::fs::write(out, toml).with_context(|| format!("{}: cannot write", out.display()))?;
-    // The case written must load as the deck does.
+    // The case written must load as the input does.
     let c = Case::load(out, &[])?;
+    let what = if vfmoor::case::openfast::is_fst(&text) {
+        "OpenFAST model"
+    } else {
+        "MoorDyn deck"
+    };
     println!(
-        "wrote {} from the MoorDyn deck {}: {} line(s), {} nodes; what was not carried over is listed in its header",
+        "wrote {} from the {what} {}: {} line(s), {} nodes{}; what was not carried over is listed in its header",
         out.display(),
         deck.display(),
         c.system.lines.len(),
-        c.system.nodes_per_realization()
+        c.system.nodes_per_realization(),
+        if c.coupled.is_some() {
+            ", a coupled platform"
+        } else {
+            ""
+        }
     );
     Ok(())
 }
