@@ -5,18 +5,29 @@ one body about the platform reference point at the SWL (PtfmRefzt = 0), body axe
 z up. Standard library only.
 
     python3 validation/iea15_rigid_mass.py            # prints the [[bodies]] tables
+    python3 validation/iea15_rigid_mass.py --json tests/data/iea15_rigid_mass.json
 
-Geometry (ElastoDyn's): the rotor apex at x = OverHang cos(ShftTilt), z = TowerHt + Twr2Shft +
-OverHang sin(ShftTilt) (150.0 m, the published hub height); a blade element at span r from the
-apex lies at r cos(PreCone) from the shaft and r sin(PreCone) along it (negative PreCone leans
-the blades upwind); the three blades at azimuths 0, 120, 240 deg. The nacelle has only the yaw
-inertia ElastoDyn gives it (NacYIner, about the yaw axis; its own part is NacYIner less the
-parallel-axis term of NacCMxn); the tower is a line mass (no inertia about its axis); the hub's
-HubIner is about the shaft."""
+The JSON holds every body's mass, centre and inertia tensor at full precision: the reference of
+``tests/openfast.rs``, which reads the same files through vfmoor's ElastoDyn reader.
+
+Geometry (ElastoDyn's, ``modules/elastodyn/src/ElastoDyn.f90``, ``SetCoordSy``): the shaft's
+downwind axis c1 = cos(ShftTilt) x + sin(ShftTilt) z (ShftTilt < 0: the downwind end low, the
+rotor's end up), the rotor apex OverHang c1 from the point Twr2Shft above the tower top, at
+x = OverHang cos(ShftTilt), z = TowerHt + Twr2Shft + OverHang sin(ShftTilt) (150.0 m, the
+published hub height); a blade element at span r from the apex lies at r cos(PreCone) along the
+blade's radial direction cos(az) c2 + sin(az) c3 (c2 = -sin(ShftTilt) x + cos(ShftTilt) z, c3 =
+-y) and r sin(PreCone) along c1 (negative PreCone leans the blades upwind); the three blades at
+azimuths 0, 120, 240 deg from up. The nacelle has only the yaw inertia ElastoDyn gives it
+(NacYIner, about the yaw axis; its own part is NacYIner less the parallel-axis term of its
+centre's distance from the axis); the tower is a line mass (no inertia about its axis); the
+hub's HubIner is about the shaft. TMassDen and BMassDen are scaled by AdjTwMa and AdjBlMs, and
+each blade's TipMass sits at TipRad."""
 
 from __future__ import annotations
 
+import json
 import math
+import sys
 from pathlib import Path
 
 DATA = Path(__file__).resolve().parent.parent / "cases" / "data" / "iea15_umainesemi"
@@ -104,35 +115,50 @@ def bodies():
            for i in range(len(zs) - 1)]
     out.append(point_masses_body("tower", pts))
     out.append(("yaw bearing", g("YawBrMass"), [0.0, 0.0, top], [[0] * 3 for _ in range(3)]))
-    own_yaw = g("NacYIner") - g("NacMass") * g("NacCMxn") ** 2
+    own_yaw = g("NacYIner") - g("NacMass") * (g("NacCMxn") * g("NacCMxn") + g("NacCMyn") * g("NacCMyn"))
     out.append(("nacelle", g("NacMass"), [g("NacCMxn"), g("NacCMyn"), top + g("NacCMzn")],
                 [[0, 0, 0], [0, 0, 0], [0, 0, own_yaw]]))
     # Hub: HubMass at HubCM from the apex along the shaft, HubIner about the shaft (tilted).
-    ex = (math.cos(tilt), 0.0, -math.sin(tilt))  # shaft, downwind, tilted up for ShftTilt < 0
+    ex = (math.cos(tilt), 0.0, math.sin(tilt))  # c1: the shaft, downwind (and down for ShftTilt < 0)
     hub_c = [apex[k] + g("HubCM") * ex[k] for k in range(3)]
     ji = [[g("HubIner") * ex[a] * ex[b] for b in range(3)] for a in range(3)]
     out.append(("hub", g("HubMass"), hub_c, ji))
     # Blades: BMassDen over BlFract from HubRad to TipRad, three at 120 deg, coned and tilted.
     b = table(BLADE, "BlFract", 4)
+    bv = values(BLADE)
+    adj = bv["AdjBlMs"][0] if "AdjBlMs" in bv else 1.0
     span = g("TipRad") - g("HubRad")
-    rs, ms = refine([g("HubRad") + r[0] * span for r in b], [r[3] for r in b])
-    ey = (0.0, 1.0, 0.0)
-    ez = (math.sin(tilt), 0.0, math.cos(tilt))
+    rs, ms = refine([g("HubRad") + r[0] * span for r in b], [r[3] * adj for r in b])
+    c2 = (-math.sin(tilt), 0.0, math.cos(tilt))  # up in the rotor plane
+    c3 = (0.0, -1.0, 0.0)
     pts = []
-    for az in (0.0, 120.0, 240.0):
+    for k, az in enumerate((0.0, 120.0, 240.0)):
         ca, sa = math.cos(math.radians(az)), math.sin(math.radians(az))
-        radial = [ca * ez[k] + sa * ey[k] for k in range(3)]
+        radial = [ca * c2[i] + sa * c3[i] for i in range(3)]
+        axis = [math.cos(cone) * radial[i] + math.sin(cone) * ex[i] for i in range(3)]
         for i in range(len(rs) - 1):
             dm = (ms[i] + ms[i + 1]) / 2 * (rs[i + 1] - rs[i])
             r = (rs[i] + rs[i + 1]) / 2
-            p = [apex[k] + r * math.cos(cone) * radial[k] + r * math.sin(cone) * ex[k] for k in range(3)]
-            pts.append((dm, *p))
+            pts.append((dm, *[apex[j] + r * axis[j] for j in range(3)]))
+        tip = v.get(f"TipMass({k + 1})", (0.0, 0))[0]
+        if tip:
+            pts.append((tip, *[apex[j] + g("TipRad") * axis[j] for j in range(3)]))
     out.append(point_masses_body("blades", pts))
     return out, apex
 
 
 def main():
     bs, apex = bodies()
+    if sys.argv[1:2] == ["--json"]:
+        doc = {
+            "source": "validation/iea15_rigid_mass.py from cases/data/iea15_umainesemi/ (ElastoDyn, its tower "
+            "file) and cases/data/IEA-15-240-RWT/ (the blade file); about the platform reference point, x "
+            "downwind, z up; inertia: the tensor about each body's centre [kg m2]",
+            "apex_m": apex,
+            "bodies": [{"name": n, "mass_kg": m, "cm_m": c, "inertia_kg_m2": j} for n, m, c, j in bs],
+        }
+        Path(sys.argv[2]).write_text(json.dumps(doc, indent=1) + "\n")
+        return
     total = sum(b[1] for b in bs)
     cz = sum(b[1] * b[2][2] for b in bs) / total
     cx = sum(b[1] * b[2][0] for b in bs) / total
