@@ -151,9 +151,10 @@ impl Source {
     }
 }
 
-/// The text and path of the file that input `by` names (relative to the folder of its file).
+/// The text and path of the file that input `by` names (relative to the folder of its file; the
+/// path's `..` resolved in its text, as messages name it).
 pub fn read_text(by: &Val) -> Result<(String, PathBuf), Error> {
-    let path = by.path()?;
+    let path = super::writer::normal(&by.path()?);
     let text = std::fs::read_to_string(&path).map_err(|e| {
         let dir = by.dir();
         let dir = if dir.as_os_str().is_empty() {

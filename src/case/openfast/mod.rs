@@ -44,11 +44,7 @@ pub fn translate(text: &str, path: &Path) -> Result<Translation, crate::Error> {
     let src = Source::parse(text, path, "fst");
     let f = fst::read(&src)?;
     let base = path.parent().unwrap_or(Path::new("")).to_path_buf();
-    let rel = |p: &Path| -> PathBuf {
-        p.strip_prefix(&base)
-            .map(Path::to_path_buf)
-            .unwrap_or_else(|_| p.to_path_buf())
-    };
+    let rel = |p: &Path| -> PathBuf { writer::relative_to(p, &base) };
     let ed = Source::read_named(&f.ed_file, "ED")?;
     let hd = Source::read_named(&f.hydro_file, "HD")?;
     let sea_file = match &f.sea_file {

@@ -32,7 +32,7 @@ fn wrap(out: &mut String, first: &str, text: &str) {
 }
 
 /// `p` with `.` and `..` resolved in its text (a folder's `..` is its parent).
-fn normal(p: &Path) -> PathBuf {
+pub fn normal(p: &Path) -> PathBuf {
     let mut out = PathBuf::new();
     for c in p.components() {
         match c {
