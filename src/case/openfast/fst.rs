@@ -134,10 +134,12 @@ pub fn put_simulation(src: &Source, e: &mut Entries) -> Result<f64, Error> {
     let tmax = src.get("TMax")?;
     let dt = src.get("DT")?;
     let (t, h) = (tmax.f64()?, dt.f64()?);
-    if !(t > 0.0 && h > 0.0) {
+    // Steps below a microsecond, or a run of more than ten thousand hours, are no model's: the
+    // radiation kernel and the records would not fit in memory.
+    if !(t > 0.0 && t <= 3.6e7 && (1e-6..=10.0).contains(&h)) {
         return Err(dt.err(
             format!("TMax = {t} s, DT = {h} s"),
-            "give a positive run time and time step",
+            "give a run time up to 3.6e7 s and a time step from 1e-6 to 10 s",
         ));
     }
     e.num("simulation", "duration", t, format!("[s] {}", tmax.from()));

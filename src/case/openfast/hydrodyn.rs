@@ -82,6 +82,9 @@ fn put_potential(
     e: &mut Entries,
 ) -> Result<(), Error> {
     let file = hd.get("PotFile")?;
+    for ext in ["1", "3", "hst"] {
+        readable(&file, ext)?;
+    }
     e.path(POT, "root", &rel(&file.path()?), file.from());
     let ulen = hd.get("WAMITULEN")?;
     e.num(POT, "ulen", ulen.f64()?, format!("[m] {}", ulen.from()));
@@ -106,6 +109,24 @@ fn put_potential(
     Ok(())
 }
 
+/// Refuses, at input `by` (PotFile, or the switch that asks for the file), a WAMIT file of the
+/// root that PotFile names with extension `ext` that cannot be read.
+fn readable(by: &Val, ext: &str) -> Result<(), Error> {
+    let hd = by.src;
+    let mut name = hd.get("PotFile")?.path()?.into_os_string();
+    name.push(format!(".{ext}"));
+    let path = PathBuf::from(name);
+    std::fs::File::open(&path).map(|_| ()).map_err(|e| {
+        by.err(
+            format!("asks for {}: cannot read it: {e}", path.display()),
+            format!(
+                "give PotFile as the WAMIT files' root relative to {} (the HydroDyn file's folder), without extension",
+                by.dir().display()
+            ),
+        )
+    })
+}
+
 /// The WAMIT file of the root that PotFile names, with extension `ext`, as the `.fst` folder sees it.
 fn beside(hd: &Source, ext: &str, rel: &dyn Fn(&Path) -> PathBuf) -> Result<PathBuf, Error> {
     let root = hd.get("PotFile")?.path()?;
@@ -128,10 +149,19 @@ fn put_radiation(
         1 => {
             e.put(POT, None, "radiation", Value::String("convolution".into()), from);
             let t = hd.get("RdtnTMax")?;
-            e.num(POT, "radiation_tmax", t.f64()?, format!("[s] {}", t.from()));
+            let tmax = t.f64()?;
+            // A kernel of an hour is thousands of times the memory of any platform's.
+            if tmax > 3600.0 {
+                return Err(t.err(
+                    format!("= {tmax} s: longer than an hour"),
+                    "give the kernel's length, e.g. 60 s",
+                ));
+            }
+            e.num(POT, "radiation_tmax", tmax, format!("[s] {}", t.from()));
         }
         2 => {
             e.put(POT, None, "radiation", Value::String("state-space".into()), from);
+            readable(&m, "ss")?;
             e.path(
                 POT,
                 "state_space",
@@ -202,6 +232,7 @@ fn put_drift(hd: &Source, rel: &dyn Fn(&Path) -> PathBuf, e: &mut Entries, notes
                 format!("{} = {n}", v.from()),
             );
             let ext = drift_ext(&v, n)?;
+            readable(&v, &ext)?;
             e.path(
                 POT,
                 "drift_file",

@@ -377,3 +377,94 @@ fn group_notes(hd: &Source, notes: &mut Vec<Note>) -> Result<(), Error> {
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::path::Path;
+
+    /// A HydroDyn v4 member section: a column (simple coefficients, in the potential flow) and
+    /// a brace (member-based coefficients, its ends' drag 0.6 and 0.8), a heave plate's axial set
+    /// at the keel joint, and a depth table.
+    const HD: &str = "\
+1   WaveDisp  - displaced
+2   NAxCoef   - axial sets
+AxCoefID  AxCd  AxCa  AxCp
+(-)  (-)  (-)  (-)
+1  0.0  0.0  1.0
+2  9.6  0.5  1.0
+3   NJoints   - joints
+JointID  Jointxi  Jointyi  Jointzi  JointAxID  JointOvrlp
+(-)  (m)  (m)  (m)  (-)  (-)
+1  0.0  0.0  -20.0  2  0
+2  0.0  0.0  10.0  1  0
+3  10.0  0.0  -20.0  1  0
+2   NPropSets  - sets
+PropSetID  PropD  PropThck
+(-)  (m)  (m)
+1  6.5  0.03
+2  1.6  0.0175
+SimplCd  SimplCdMG  SimplCa  SimplCaMG  SimplCp  SimplCpMG  SimplAxCd  SimplAxCdMG  SimplAxCa  SimplAxCaMG  SimplAxCp  SimplAxCpMG
+(-)  (-)  (-)  (-)  (-)  (-)  (-)  (-)  (-)  (-)  (-)  (-)
+0.56  0  0.63  0  1.0  0  0  0  0  0  1.0  0
+2   NCoefDpth  - depth table
+Dpth  DpthCd  DpthCdMG  DpthCa  DpthCaMG  DpthCp  DpthCpMG  DpthAxCd  DpthAxCdMG  DpthAxCa  DpthAxCaMG  DpthAxCp  DpthAxCpMG
+(m)  (-)  (-)  (-)  (-)  (-)  (-)  (-)  (-)  (-)  (-)  (-)  (-)
+0  1.0  0  1.0  0  1.0  0  0  0  0  0  0  0
+20  2.0  0  1.0  0  1.0  0  0  0  0  0  0  0
+1   NCoefMembers  - member-based
+MemberID  MemberCd1  MemberCd2  MemberCa1  MemberCa2  MemberCp1  MemberCp2  MemberAxCd1  MemberAxCd2  MemberAxCa1  MemberAxCa2  MemberAxCp1  MemberAxCp2
+(-)  (-)  (-)  (-)  (-)  (-)  (-)  (-)  (-)  (-)  (-)  (-)  (-)
+2  0.6  0.8  1.0  1.0  1.0  1.0  0  0  0  0  0  0
+3   NMembers  - members
+MemberID  MJointID1  MJointID2  MPropSetID1  MPropSetID2  MDivSize  MCoefMod  MHstLMod  PropPot
+(-)  (-)  (-)  (-)  (-)  (m)  (-)  (-)  (-)
+1  1  2  1  1  1.0  1  1  TRUE
+2  1  3  2  2  0.5  3  1  FALSE
+3  3  1  2  2  0.5  2  1  FALSE
+1   NFillGroups  - ballast
+";
+
+    fn value<'a>(e: &'a Entries, i: usize, key: &str) -> &'a Value {
+        let x =
+            e.0.iter()
+                .find(|x| x.index == Some(i) && x.key == key && x.table == KEY);
+        &x.unwrap_or_else(|| panic!("no members[{i}].{key}")).value
+    }
+
+    #[test]
+    fn members_carry_the_tables_values() {
+        let hd = Source::parse(HD, Path::new("hd.dat"), "HD");
+        let (mut e, mut notes) = (Entries::default(), vec![]);
+        // The reference point 1 m above the still-water level: joints 1 m lower in the body frame.
+        put(&hd, Vector3::new(0.0, 0.0, 1.0), &mut e, &mut notes).unwrap();
+        let f = |v: &Value| v.as_float().unwrap();
+        let arr = |v: &Value| v.as_array().unwrap().iter().map(f).collect::<Vec<_>>();
+        assert_eq!(arr(value(&e, 0, "a")), vec![0.0, 0.0, -21.0]);
+        assert_eq!(arr(value(&e, 0, "b")), vec![0.0, 0.0, 9.0]);
+        assert_eq!(f(value(&e, 0, "diameter")), 6.5);
+        assert_eq!([0, 1, 2].map(|i| f(value(&e, i, "strip_length"))), [1.0, 0.5, 0.5]);
+        // The column: the simple coefficients, the mean of its joints' axial sets (9.6 and 0).
+        assert_eq!(["cd", "ca", "cp"].map(|k| f(value(&e, 0, k))), [0.56, 0.63, 1.0]);
+        assert_eq!((f(value(&e, 0, "cd_axial")), f(value(&e, 0, "ca_axial"))), (4.8, 0.25));
+        assert_eq!(value(&e, 0, "pot").as_bool(), Some(true));
+        // The brace: the mean of its ends' member-based drag; the third member: the depth table
+        // at its middle, 20 m deep (joint 3 and 1 both at -20 m): Cd 2.0.
+        assert_eq!(f(value(&e, 1, "cd")), 0.7);
+        assert_eq!(f(value(&e, 2, "cd")), 2.0);
+        let said: String = notes.iter().map(|n| n.text.clone()).collect::<Vec<_>>().join("\n");
+        println!("{said}");
+        for part in [
+            "members 2:",
+            "members 1, 2, 3: their two joints",
+            "NFillGroups = 1",
+            "share a joint",
+        ] {
+            assert!(said.contains(part), "{part}: {said}");
+        }
+        assert!(e
+            .0
+            .iter()
+            .any(|x| x.key == "wave_kinematics" && x.value.as_str() == Some("displaced")));
+    }
+}
