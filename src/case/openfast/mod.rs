@@ -29,8 +29,12 @@ use lex::{Source, Val};
 use std::path::{Path, PathBuf};
 
 /// Whether `text` is an OpenFAST driver file: its title line (`OpenFAST INPUT FILE`, FAST v8's
-/// `FAST V8... INPUT FILE`), or the EDFile and HydroFile inputs.
+/// `FAST V8... INPUT FILE`), or the EDFile and HydroFile inputs; never a file TOML reads (a case
+/// whose comments name them).
 pub fn is_fst(text: &str) -> bool {
+    if toml::from_str::<toml::Table>(text).is_ok() {
+        return false;
+    }
     let title = text.lines().find(|l| !l.trim().is_empty()).is_some_and(|l| {
         let t = l.to_ascii_uppercase();
         t.starts_with('-') && t.contains("FAST") && t.contains("INPUT FILE") && !t.contains("MOORDYN")
