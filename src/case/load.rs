@@ -171,13 +171,17 @@ fn from_fst(text: &str, path: &Path, sets: &[String]) -> Result<Case, Error> {
     let mut case = typed(table, path)
         .and_then(|spec| validate::validate(spec, path))
         .map_err(|e| blame_sets(tr.locate(e), sets))?;
+    // A note is moot where a `--set` gives its key, or a key inside it (`wind.speed` for `wind`).
     let keys = set_keys(sets);
+    let moot = |k: &str| keys.iter().any(|s| *s == k || s.starts_with(&format!("{k}.")));
     let mut notes: Vec<String> = tr
         .notes
         .iter()
-        .filter(|n| n.key.as_deref().is_none_or(|k| !keys.contains(&k)))
+        .filter(|n| n.key.as_deref().is_none_or(|k| !moot(k)))
         .map(openfast::Note::say)
         .collect();
+    let from = |key: &str| tr.entries.iter().find(|e| e.path() == key).map(|e| e.from.clone());
+    notes.extend(line_type_notes(&case, path, from));
     notes.append(&mut case.notes);
     case.notes = notes;
     Ok(case)
@@ -282,20 +286,25 @@ fn deck_notes(tr: &Translation, case: &Case, path: &Path, sets: &[String]) -> Ve
             None => format!("{file}: {}", n.text),
         })
         .collect();
+    let from = |key: &str| tr.entries.iter().find(|e| e.path() == key).map(|e| e.from.clone());
+    out.extend(line_type_notes(case, path, from));
+    out
+}
+
+/// The line types taken as meant (`plausibility_check = false`, as a deck's are) whose values
+/// look like a unit mistake: `from` says which input a key came from.
+fn line_type_notes(case: &Case, path: &Path, from: impl Fn(&str) -> Option<String>) -> Vec<String> {
+    let mut out = vec![];
     for (i, t) in case.spec.line_types.iter().enumerate() {
         let checked = super::spec::LineTypeSpec {
             plausibility_check: true,
             ..t.clone()
         };
         if let (false, Err(Error::Input { problem, key, .. })) = (t.plausibility_check, plausible(path, i, &checked)) {
-            let from = tr
-                .entries
-                .iter()
-                .find(|e| e.path() == key)
-                .map(|e| e.from.clone())
-                .unwrap_or(key);
+            let source = from(&key).unwrap_or(key);
             out.push(format!(
-                "{file}: line type `{}` ({from}) {problem}; vfmoor runs it as given, as MoorDyn does",
+                "{}: line type `{}` ({source}) {problem}; vfmoor runs it as given, as MoorDyn does",
+                path.display(),
                 t.name
             ));
         }
