@@ -297,22 +297,18 @@ pub fn convert(a: ConvertArgs) -> Result<()> {
     std::fs::write(out, toml).with_context(|| format!("{}: cannot write", out.display()))?;
     // The case written must load as the input does.
     let c = Case::load(out, &[])?;
-    let what = if vfmoor::case::openfast::is_fst(&text) {
-        "OpenFAST model"
+    let fst = vfmoor::case::openfast::is_fst(&text);
+    let (what, platform) = if fst {
+        ("OpenFAST model", ", a coupled platform")
     } else {
-        "MoorDyn deck"
+        ("MoorDyn deck", "")
     };
     println!(
-        "wrote {} from the {what} {}: {} line(s), {} nodes{}; what was not carried over is listed in its header",
+        "wrote {} from the {what} {}: {} line(s), {} nodes{platform}; what was not carried over is listed in its header",
         out.display(),
         deck.display(),
         c.system.lines.len(),
-        c.system.nodes_per_realization(),
-        if c.coupled.is_some() {
-            ", a coupled platform"
-        } else {
-            ""
-        }
+        c.system.nodes_per_realization()
     );
     Ok(())
 }
