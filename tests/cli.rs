@@ -334,7 +334,8 @@ fn plot_writes_a_png_and_names_a_missing_channel() {
 
 #[test]
 fn ensemble_and_merge_refuse_what_they_cannot_use() {
-    // A prescribed-motion case has no sea to draw; a folder without plan.json is no shard;
+    // A prescribed-motion case without a random sea has no sea to draw; a folder without
+    // plan.json is no shard;
     // zero realizations run nothing. Each names the file or option and a fix, and exits 1.
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().join("e");
@@ -349,7 +350,7 @@ fn ensemble_and_merge_refuse_what_they_cannot_use() {
                 "--out",
                 out,
             ],
-            "`platform`: is missing",
+            "`waves`: is missing or not random",
         ),
         (
             vec!["ensemble", "cases/oc3_lc3.toml", "--realizations", "0", "--out", out],

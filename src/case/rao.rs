@@ -3,7 +3,7 @@
 //! with its mooring linearised at its initial pose.
 
 use super::model::Case;
-use super::motion::read_motion_table;
+use super::motion_table::read_motion_table;
 use super::rao_csv;
 use super::spec::MotionSpec;
 use crate::hydro::{wamit, Excitation};

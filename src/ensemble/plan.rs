@@ -149,7 +149,7 @@ impl Ensemble {
     pub fn load(path: &Path, sets: &[String]) -> Result<Ensemble, Error> {
         let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
         let base = Case::from_str(&text, path, sets)?;
-        refuse_impulsive_starts(&base, path)?;
+        refuse_seas_that_cannot_vary(&base, path)?;
         let spec = &base.spec;
         crate::case::validate_ensemble_record(spec, path)?;
         let stats_from = spec.ensemble.stats_from;
@@ -232,10 +232,20 @@ impl Ensemble {
     }
 }
 
-/// Refuses a prescribed-motion ensemble whose realizations would not start from the one static
-/// state they share: RAO-driven motion in an unramped sea starts each at its own wave offset,
-/// with a jump in velocity.
-fn refuse_impulsive_starts(base: &Case, path: &Path) -> Result<(), Error> {
+/// Refuses a prescribed-motion ensemble whose realizations could not differ (no random sea) or
+/// would not start from the one static state they share (RAO-driven motion in an unramped sea
+/// starts each at its own wave offset, with a jump in velocity).
+fn refuse_seas_that_cannot_vary(base: &Case, path: &Path) -> Result<(), Error> {
+    let random = base.spec.waves.as_ref().is_some_and(|w| w.kind == "jonswap");
+    if base.coupled.is_none() && !random {
+        return Err(Error::input(
+            path,
+            "waves",
+            "is missing or not random: an ensemble of a prescribed motion draws one JONSWAP sea per realization",
+            "add [waves] with kind = \"jonswap\" (and [motion] kind = \"rao\" for the decoupled analysis, \
+             or [platform] for a coupled one, as cases/oc3_lc3.toml)",
+        ));
+    }
     if base.coupled.is_none()
         && matches!(base.motion, Motion::Rao(_))
         && base.sea.ramp <= 0.0

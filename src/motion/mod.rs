@@ -3,8 +3,10 @@
 //! response of displacement RAOs to the case's sea ([`rao`]).
 
 pub mod rao;
+mod table;
 
 pub use rao::RaoMotion;
+use table::table_at;
 
 use crate::platform::rigid_body::t_gb;
 use crate::vec3::V3;
@@ -128,19 +130,6 @@ impl Motion {
     pub fn pose_at(&self, t: f64) -> Pose {
         Pose::from_dofs_deg(self.dofs_at(t))
     }
-}
-
-/// Linear interpolation in a table of `time` (increasing) and `values`, held outside it.
-pub(crate) fn table_at(time: &[f64], values: &[[f64; 6]], t: f64) -> [f64; 6] {
-    let i = time.partition_point(|&ti| ti <= t);
-    if i == 0 {
-        return values[0];
-    }
-    if i >= time.len() {
-        return values[time.len() - 1];
-    }
-    let s = (t - time[i - 1]) / (time[i] - time[i - 1]);
-    std::array::from_fn(|k| values[i - 1][k] + s * (values[i][k] - values[i - 1][k]))
 }
 
 #[cfg(test)]

@@ -13,7 +13,7 @@
 //! Interpolation as for the excitation: complex-linear in frequency, held below the table's
 //! lowest frequency, zero above its highest, linear in heading.
 
-use super::table_at;
+use super::table::table_at;
 use crate::hydro::excitation::{ExcitationSea, Phasors};
 use crate::hydro::Excitation;
 use crate::waves::Waves;
