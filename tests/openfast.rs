@@ -59,9 +59,8 @@ fn the_bodies_are_elastodyns_rigid_mass_as_the_python_reading_gives_it() {
 
 /// The settings of the hand-written case that are not the model's: its coupling and output
 /// steps, still water, the fitted state-space radiation (the file asks for HydroDyn's
-/// convolution, RdtnMod = 1), no drift (the file's DiffQTF = 12 reads as Newman's), the chain's
-/// drag of an earlier MoorDyn file of the repository (Cd 1.11 and CdAx 0.2 where this one has 2.0
-/// and 0.4), vfmoor's statics time, and its static equilibrium as the initial pose.
+/// convolution, RdtnMod = 1), no drift (the file's DiffQTF = 12 reads as Newman's), vfmoor's
+/// statics time, and its static equilibrium as the initial pose.
 fn as_hand_written(duration: f64, surge: f64) -> Vec<String> {
     [
         format!("simulation.duration={duration}"),
@@ -70,8 +69,6 @@ fn as_hand_written(duration: f64, surge: f64) -> Vec<String> {
         "waves.kind=still".into(),
         "platform.potential.radiation=state-space".into(),
         "platform.potential.drift=none".into(),
-        "line_types.0.cd_normal=1.11".into(),
-        "line_types.0.cd_tangential=0.2".into(),
         "statics.max_time=1000".into(),
         format!("initial.surge={surge}"),
         "initial.heave=-0.351".into(),
@@ -121,16 +118,13 @@ fn the_fst_gives_the_hand_written_case() {
     let (em, ek, et) = (rel6(&m, &m1), rel6(&k, &k1), periods_error(&t, &t1));
     println!("with the model's bodies: mass {em:.1e}, restoring {ek:.1e}, periods {et:.1e}; periods {t:.3?} s");
     assert!(em < 1e-12 && ek < 1e-12 && et < 1e-12, "{em:e} {ek:e} {et:e}");
-    // As written, its bodies are rounded to 7 digits and its rotor's tilt mirrored (the blades'
-    // centre 0.46 m lower, the hub's and blades' Ixz signs turned; see its comments): measured
-    // 8.0e-4 of the largest entry on the mass matrix (the pitch inertia, 205.5 t of blades
-    // 0.46 m lower at 150 m), 3.4e-4 on the restoring (-m g z_G of the centre 4.6 mm lower),
-    // 4.7e-4 on the periods (pitch 27.874 s against 27.887 s); tolerances 3x.
+    // As written, its bodies carry 12 digits of tests/data/iea15_rigid_mass.json: measured
+    // 9.4e-11 (mass), 5.4e-12 (restoring), 4.7e-11 (periods); tolerances 3x.
     let hand = case("iea15_volturnus.toml", &[]);
     let (m2, k2, t2) = linear(&hand);
     let (em, ek, et) = (rel6(&m, &m2), rel6(&k, &k2), periods_error(&t, &t2));
     println!("as written: mass {em:.2e}, restoring {ek:.2e}, periods {et:.2e}; periods {t2:.3?} s");
-    assert!(em < 2.4e-3 && ek < 1.0e-3 && et < 1.4e-3, "{em:e} {ek:e} {et:e}");
+    assert!(em < 2.8e-10 && ek < 1.6e-11 && et < 1.4e-10, "{em:e} {ek:e} {et:e}");
 }
 
 /// The surge series of a case: its times and values.
@@ -176,18 +170,17 @@ fn the_fst_decays_as_the_hand_written_case() {
     let (th, xh) = surge(&hand);
     let (p, ph) = (peaks(&t, &x), peaks(&th, &xh));
     assert!(p.len() >= 3 && ph.len() >= 3, "{p:?} {ph:?}");
-    println!("peaks of the model {p:.3?}\npeaks as written {ph:.3?}");
     let period = |p: &[(f64, f64)]| (p[2].0 - p[0].0) / 2.0;
     let e_t = period(&p) / period(&ph) - 1.0;
-    let e_a = (1..3).map(|k| (p[k].1 - ph[k].1).abs()).fold(0.0, f64::max);
-    // As written (7-digit bodies, the mirrored tilt): measured period -1.1e-4 relative (136.120 s
-    // against 136.134 s), the second and third peaks 4.5e-4 m apart; tolerances 3x.
+    let e_x = x.iter().zip(&xh).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    // As written (12-digit bodies): measured period -2.8e-12 relative (136.1181 s), the surge
+    // series 2.8e-10 m apart at most; tolerances 3x.
     println!(
-        "period {:.3} s against {:.3} s ({e_t:+.1e}), peaks {e_a:.1e} m apart",
+        "as written: period {:.4} s against {:.4} s ({e_t:+.1e}), largest surge difference {e_x:.1e} m",
         period(&p),
         period(&ph)
     );
-    assert!(e_t.abs() < 3.3e-4 && e_a < 1.4e-3, "{e_t:e} {e_a:e}");
+    assert!(e_t.abs() < 8.4e-12 && e_x < 8.4e-10, "{e_t:e} {e_x:e}");
     // The file's own radiation model, HydroDyn's convolution (RdtnMod = 1), against the fitted
     // state space of the comparison above: measured period +1.4e-3 (136.309 s), the peaks 0.04
     // to 0.05 m higher (less radiation damping at the surge period); tolerance 3x on the period.

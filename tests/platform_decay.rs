@@ -44,7 +44,7 @@ fn decay_periods_match_the_linear_natural_periods() {
     // mooring the body is the reference's; measured 0.08 % surge, 0.07 % heave, 0.23 % pitch,
     // 0.07 % yaw; tolerances 3x, at least 0.3 %. On the chains the lines' own inertia and drag,
     // and the mooring at its own pose (the body settles 0.35 m deeper and 1.5 deg nose down),
-    // come in, which the linear model leaves out: measured +0.40 %, +0.77 %, +0.98 %, +3.01 %
+    // come in, which the linear model leaves out: measured +0.32 %, +0.77 %, +0.97 %, +2.98 %
     // (yaw: the chains' mass at the fairleads' radius adds yaw inertia); tolerances 3x.
     for (dof, channel, from, tol_linear, tol_chains) in [
         ("surge", "PtfmSurge", 10.0, 0.003, 0.014),

@@ -67,12 +67,12 @@ fn a_volturnus_ensemble_on_the_gpu_repeats_the_cpu() {
             100.0 * worst_ten / static_tension
         );
         match prec {
-            // Measured 8.6e-11 on lavapipe; tolerance 3e-10 (3x; the acceptance bound is 1e-8).
-            Precision::F64 => assert!(worst_rel < 3e-10, "{worst_rel}"),
-            // Measured 353 N on lavapipe (0.015 % of the static tension); tolerance 1.2 kN (3x;
+            // Measured 1.26e-10 on lavapipe; tolerance 3.8e-10 (3x; the acceptance bound is 1e-8).
+            Precision::F64 => assert!(worst_rel < 3.8e-10, "{worst_rel}"),
+            // Measured 509 N on lavapipe (0.021 % of the static tension); tolerance 1.5 kN (3x;
             // the acceptance bound is 0.5 %, 12 kN). Other hardware rounds f32 differently
             // (fused multiply-adds, division): remeasure there before tightening.
-            Precision::F32 => assert!(worst_ten < 1.2e3, "{worst_ten}"),
+            Precision::F32 => assert!(worst_ten < 1.5e3, "{worst_ten}"),
         }
     }
 }

@@ -27,7 +27,7 @@ fn jonswap_motions_match_raft() {
     // nearly linear in the elevation).
     let hs = 4.0 * std_after(&h, &rows, "WaveElev", 60.0);
     // (DOF, channel, scale to RAFT's units, tolerance). Measured against RAFT with the case's
-    // mass: surge +0.5 %, heave -3.5 %, pitch -3.3 %; tolerances 3x. What differs: RAFT's
+    // mass: surge +0.5 %, heave -3.5 %, pitch -3.2 %; tolerances 3x. What differs: RAFT's
     // hydrostatics come from its members (C33 0.8 % and C55 5.7 % above the .hst's with
     // gravity), it linearises the drag of its members (and adds their drag excitation) where
     // vfmoor has the case's quadratic damping on the body's velocity, and its moorings are

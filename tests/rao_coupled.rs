@@ -60,7 +60,7 @@ fn on_a_linear_mooring_rao_driven_motion_is_the_coupled_motion() {
 
 /// With the chains, Hs 1 m: the RAO-driven fairlead tension std against the coupled run's. The
 /// RAO-driven heave is 3.6 % larger (the chains' reaction on the platform, which the RAOs'
-/// linear mooring leaves out), so the tensions are larger too: measured +2.51 % (FairTen1) and
+/// linear mooring leaves out), so the tensions are larger too: measured +2.45 % (FairTen1) and
 /// +3.99 % (FairTen2, 3). Tolerance: 0 to 3x those, the decoupled analysis conservative.
 #[test]
 fn with_chains_rao_driven_tensions_are_the_coupled_ones_a_little_larger() {
@@ -68,7 +68,7 @@ fn with_chains_rao_driven_tensions_are_the_coupled_ones_a_little_larger() {
     let driven = case("iea15_volturnus_rao.toml", &SMALL_SEA);
     let (hc, rc) = cpu_series(&coupled);
     let (hd, rd) = cpu_series(&driven);
-    for (name, measured) in [("FairTen1", 0.0251), ("FairTen2", 0.0399), ("FairTen3", 0.0399)] {
+    for (name, measured) in [("FairTen1", 0.0245), ("FairTen2", 0.0399), ("FairTen3", 0.0399)] {
         let (want, got) = (std_from_60(&hc, &rc, name), std_from_60(&hd, &rd, name));
         let diff = got / want - 1.0;
         println!(

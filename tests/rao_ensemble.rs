@@ -65,9 +65,9 @@ fn a_realization_is_the_run_of_its_seed() {
 }
 
 /// One GPU batch of 3 RAO-driven realizations against the CPU's, on every channel's max, min,
-/// mean and std. f64: relative to each channel's largest magnitude, measured 7.4e-11 on
-/// lavapipe; tolerance 2.5e-10, 3x. f32 on the tensions of 2.4 MN: measured
-/// 399 N on lavapipe (1.7e-4 of the tension, as the coupled VolturnUS-S's 353 N); tolerance
+/// mean and std. f64: relative to each channel's largest magnitude, measured 8.8e-11 on
+/// lavapipe; tolerance 2.7e-10, 3x. f32 on the tensions of 2.4 MN: measured
+/// 380 N on lavapipe (1.6e-4 of the tension, as the coupled VolturnUS-S's 509 N); tolerance
 /// 1200 N, 3x.
 #[test]
 fn the_gpu_batch_gives_each_rao_driven_realization_its_cpu_statistics() {
@@ -101,7 +101,7 @@ fn the_gpu_batch_gives_each_rao_driven_realization_its_cpu_statistics() {
         }
         println!("gpu {prec} against the cpu: worst {worst:.3e}");
         match prec {
-            Precision::F64 => assert!(worst <= 2.5e-10, "{worst}"),
+            Precision::F64 => assert!(worst <= 2.7e-10, "{worst}"),
             Precision::F32 => assert!(worst <= 1200.0, "{worst}"),
         }
     }
