@@ -2,7 +2,9 @@
 //! VolturnUS-S in its JONSWAP sea (`cases/iea15_volturnus_jonswap.toml`, 200 components): the
 //! sea's phasors moved on one step, the first-order excitation and Newman's slow drift at them,
 //! and one step of the radiation memory in each of its forms (the fitted state space the case
-//! uses, the repository's `.ss` file, the convolution over 62.84 s).
+//! uses, the repository's `.ss` file, the convolution over 62.84 s). Beside them, the motion of
+//! `cases/iea15_volturnus_rao.toml` at one step: its RAOs in the same sea, at the phasors (as a
+//! run steps it) and summed exactly.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use std::path::Path;
@@ -41,6 +43,13 @@ fn bench(c: &mut Criterion) {
     let kernel = RadiationKernel::new(&rad, case.dt, aligned_t_max(&rad, case.dt, 60.0)).expect("kernel");
     let mut conv = Convolution::new(Arc::new(kernel));
     g.bench_function("memory_convolution", |b| b.iter(|| conv.push_and_load(black_box(qd))));
+    let rao = Case::load(&root.join("cases/iea15_volturnus_rao.toml"), &[]).expect("the RAO case");
+    if let vfmoor::motion::Motion::Rao(m) = &rao.motion {
+        let mut p = m.phasors(0.0, rao.dt);
+        p.advance();
+        g.bench_function("rao_motion_at_phasors", |b| b.iter(|| m.dofs_at_phasors(black_box(&p))));
+        g.bench_function("rao_motion_exact", |b| b.iter(|| m.dofs_at(black_box(61.3))));
+    }
     g.finish();
 }
 
