@@ -5,13 +5,17 @@ use crate::motion::{Motion, DOF_NAMES};
 use crate::Error;
 use std::path::Path;
 
+/// The lines of a CSV table that are neither blank nor `#` comments, each with its index from 0.
+pub(crate) fn data_lines(text: &str) -> impl Iterator<Item = (usize, &str)> {
+    text.lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'))
+}
+
 /// Reads a motion table: a header naming `time` and any of surge..yaw, then rows [s, m, deg].
 pub fn read_motion_table(path: &Path) -> Result<Motion, Error> {
     let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
+    let mut lines = data_lines(&text);
     let (_, header) = lines.next().ok_or_else(|| {
         Error::input(
             path,

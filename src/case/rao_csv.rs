@@ -113,10 +113,7 @@ fn row(path: &Path, n: usize, text: &str, c: &Columns, lag: bool) -> Result<RaoR
 /// Reads an RAO CSV; `lag` for phases that lag (OrcaFlex's convention).
 pub fn read(path: &Path, lag: bool) -> Result<Excitation, Error> {
     let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
+    let mut lines = super::motion_table::data_lines(&text);
     let (_, header) = lines.next().ok_or_else(|| {
         Error::input(
             path,

@@ -7,13 +7,13 @@ use super::tables::Version;
 use std::fmt::Write;
 use std::path::Path;
 
-/// Comments start at this column.
-const COMMENT_AT: usize = 40;
+/// Comments start at this column (a converted deck's and a converted OpenFAST model's).
+pub(crate) const COMMENT_AT: usize = 40;
 /// Header lines wrap at this width.
 const WIDTH: usize = 100;
 
 /// `text` as comment lines, the first prefixed by `first`, the rest indented to match.
-fn wrap(out: &mut String, first: &str, text: &str) {
+pub(crate) fn wrap(out: &mut String, first: &str, text: &str) {
     let indent = " ".repeat(first.len());
     let mut line = format!("# {first}");
     for word in text.split_whitespace() {

@@ -4,32 +4,10 @@
 //! (the WAMIT root) are written relative to the case file, so that it loads where it is written.
 
 use super::entries::{Entry, Translation};
+use crate::case::deck::convert::{wrap, COMMENT_AT};
 use std::fmt::Write;
 use std::path::{Component, Path, PathBuf};
 use toml::Value;
-
-/// Comments start at this column.
-const COMMENT_AT: usize = 40;
-/// Header lines wrap at this width.
-const WIDTH: usize = 100;
-
-/// `text` as comment lines, the first prefixed by `first`, the rest indented to match.
-fn wrap(out: &mut String, first: &str, text: &str) {
-    let indent = " ".repeat(first.len());
-    let mut line = format!("# {first}");
-    for word in text.split_whitespace() {
-        if line.len() + 1 + word.len() > WIDTH && line.len() > 2 + first.len() {
-            out.push_str(line.trim_end());
-            out.push('\n');
-            line = format!("# {indent}");
-        } else if line.len() > 2 + first.len() {
-            line.push(' ');
-        }
-        line.push_str(word);
-    }
-    out.push_str(&line);
-    out.push('\n');
-}
 
 /// `p` with `.` and `..` resolved in its text (a folder's `..` is its parent).
 pub fn normal(p: &Path) -> PathBuf {
