@@ -290,3 +290,24 @@ fn unknown_static_friction_state() {
         "as-laid",
     );
 }
+
+#[test]
+fn a_radiation_kernel_too_long_for_memory_is_refused() {
+    // One hour of memory at a 2.5 ms coupling step would be 1.46 million 6x6 samples (420 MB,
+    // and 70 MB of history per realization): refused, naming the key and what to give instead.
+    let text = std::fs::read_to_string(root().join("cases/iea15_volturnus.toml")).unwrap();
+    let msg = error(
+        &text,
+        &[
+            "platform.potential.radiation=\"convolution\"",
+            "platform.potential.radiation_tmax=3600",
+            "simulation.dt=0.0025",
+        ],
+    );
+    assert_names(
+        &msg,
+        "cases/bad.toml",
+        "platform.potential.radiation_tmax",
+        "state-space",
+    );
+}

@@ -25,6 +25,10 @@ fn relative(file: &Path, name: &str) -> PathBuf {
     file.parent().unwrap_or(Path::new(".")).join(name)
 }
 
+/// The most samples a convolution kernel may have: 100,000, 2000 s at a 20 ms coupling step
+/// (29 MB of kernel, a 6x6 matrix a sample, and 4.8 MB of history per realization).
+const MAX_KERNEL_SAMPLES: f64 = 1e5;
+
 /// The coefficients of `p` for coupling steps of `dt` [s] in `env`.
 pub fn coefficients(p: &PotentialSpec, env: &Environment, file: &Path, dt: f64) -> Result<Arc<Coefficients>, Error> {
     super::checks::positive(
@@ -89,6 +93,22 @@ fn memory(p: &PotentialSpec, r: &Radiation, file: &Path, dt: f64, notes: &mut Ve
             // Lengthened to put the file's frequencies on the kernel's grid: at HydroDyn's 60 s
             // the VolturnUS-S's B(omega) comes back up to 53 % off, at 62.83 s within 0.5 %.
             let t_max = aligned_t_max(r, dt, p.radiation_tmax);
+            let samples = t_max / dt;
+            if samples > MAX_KERNEL_SAMPLES {
+                return Err(Error::input(
+                    file,
+                    format!("{KEY}.radiation_tmax"),
+                    format!(
+                        "= {} s over the coupling step {dt} s is {samples:.0} kernel samples ({:.0} MB of kernel, \
+                         {:.0} MB of history per realization), more than {MAX_KERNEL_SAMPLES:.0}",
+                        p.radiation_tmax,
+                        samples * 288.0 / 1e6,
+                        samples * 48.0 / 1e6
+                    ),
+                    "give a shorter radiation_tmax (60 s is HydroDyn's default), a longer simulation.dt, or \
+                     radiation = \"state-space\"",
+                ));
+            }
             let k = RadiationKernel::new(r, dt, t_max).map_err(|e| {
                 Error::input(
                     file,
