@@ -83,48 +83,7 @@ fn memory(p: &PotentialSpec, r: &Radiation, file: &Path, dt: f64, notes: &mut Ve
             notes.push("radiation memory: none (A_inf alone)".into());
             Ok(Memory::None)
         }
-        "convolution" => {
-            super::checks::positive(
-                file,
-                &format!("{KEY}.radiation_tmax"),
-                p.radiation_tmax,
-                "analysis time in s, e.g. 60",
-            )?;
-            // Lengthened to put the file's frequencies on the kernel's grid: at HydroDyn's 60 s
-            // the VolturnUS-S's B(omega) comes back up to 53 % off, at 62.83 s within 0.5 %.
-            let t_max = aligned_t_max(r, dt, p.radiation_tmax);
-            let samples = t_max / dt;
-            if samples > MAX_KERNEL_SAMPLES {
-                return Err(Error::input(
-                    file,
-                    format!("{KEY}.radiation_tmax"),
-                    format!(
-                        "= {} s over the coupling step {dt} s is {samples:.0} kernel samples ({:.0} MB of kernel, \
-                         {:.0} MB of history per realization), more than {MAX_KERNEL_SAMPLES:.0}",
-                        p.radiation_tmax,
-                        samples * 288.0 / 1e6,
-                        samples * 48.0 / 1e6
-                    ),
-                    "give a shorter radiation_tmax (60 s is HydroDyn's default), a longer simulation.dt, or \
-                     radiation = \"state-space\"",
-                ));
-            }
-            let k = RadiationKernel::new(r, dt, t_max).map_err(|e| {
-                Error::input(
-                    file,
-                    format!("{KEY}.radiation_tmax"),
-                    e.to_string(),
-                    "give at least one coupling step",
-                )
-            })?;
-            notes.push(format!(
-                "radiation memory: convolution over {t_max:.2} s ({} s asked, lengthened to put the .1 \
-                 file's frequencies on the kernel's grid), {} steps",
-                p.radiation_tmax,
-                k.steps()
-            ));
-            Ok(Memory::Convolution(Arc::new(k)))
-        }
+        "convolution" => convolution(p, r, file, dt, notes),
         "state-space" => {
             // A file only when named: a `.ss` beside the WAMIT files is often a coarse fit (the
             // VolturnUS-S one misses B(omega) by up to 95 % in surge-pitch), and the fit
@@ -163,6 +122,56 @@ fn memory(p: &PotentialSpec, r: &Radiation, file: &Path, dt: f64, notes: &mut Ve
             "use \"state-space\", \"convolution\" or \"none\"",
         )),
     }
+}
+
+/// The convolution memory of `p` over its `radiation_tmax`, lengthened to the `.1` file's grid.
+fn convolution(
+    p: &PotentialSpec,
+    r: &Radiation,
+    file: &Path,
+    dt: f64,
+    notes: &mut Vec<String>,
+) -> Result<Memory, Error> {
+    super::checks::positive(
+        file,
+        &format!("{KEY}.radiation_tmax"),
+        p.radiation_tmax,
+        "analysis time in s, e.g. 60",
+    )?;
+    // Lengthened to put the file's frequencies on the kernel's grid: at HydroDyn's 60 s
+    // the VolturnUS-S's B(omega) comes back up to 53 % off, at 62.83 s within 0.5 %.
+    let t_max = aligned_t_max(r, dt, p.radiation_tmax);
+    let samples = t_max / dt;
+    if samples > MAX_KERNEL_SAMPLES {
+        return Err(Error::input(
+            file,
+            format!("{KEY}.radiation_tmax"),
+            format!(
+                "= {} s over the coupling step {dt} s is {samples:.0} kernel samples ({:.0} MB of kernel, \
+                 {:.0} MB of history per realization), more than {MAX_KERNEL_SAMPLES:.0}",
+                p.radiation_tmax,
+                samples * 288.0 / 1e6,
+                samples * 48.0 / 1e6
+            ),
+            "give a shorter radiation_tmax (60 s is HydroDyn's default), a longer simulation.dt, or \
+             radiation = \"state-space\"",
+        ));
+    }
+    let k = RadiationKernel::new(r, dt, t_max).map_err(|e| {
+        Error::input(
+            file,
+            format!("{KEY}.radiation_tmax"),
+            e.to_string(),
+            "give at least one coupling step",
+        )
+    })?;
+    notes.push(format!(
+        "radiation memory: convolution over {t_max:.2} s ({} s asked, lengthened to put the .1 \
+         file's frequencies on the kernel's grid), {} steps",
+        p.radiation_tmax,
+        k.steps()
+    ));
+    Ok(Memory::Convolution(Arc::new(k)))
 }
 
 /// The slow drift of `p.drift`.
