@@ -105,7 +105,7 @@ impl Columns {
 }
 
 /// The numbers of one table row, `count` of them; `key` names the row in messages.
-fn row_values(path: &Path, key: &str, row: &str, count: usize) -> Result<Vec<f64>, Error> {
+pub(crate) fn row_values(path: &Path, key: &str, row: &str, count: usize) -> Result<Vec<f64>, Error> {
     let f: Vec<f64> = row
         .split(',')
         .map(|s| s.trim().parse::<f64>())

@@ -73,21 +73,14 @@ type RaoRow = (f64, f64, [Complex<f64>; 6]);
 
 fn row(path: &Path, n: usize, text: &str, c: &Columns, lag: bool) -> Result<RaoRow, Error> {
     let key = format!("line {n}");
-    let v: Vec<f64> = text
-        .split(',')
-        .map(|s| s.trim().parse::<f64>())
-        .collect::<Result<_, _>>()
-        .map_err(|e| {
-            Error::input(
-                path,
-                &key,
-                format!("has a value that is not a number ({e})"),
-                "write plain numbers separated by commas",
-            )
-        })?;
-    if v.len() != c.count || v.iter().any(|x| !x.is_finite()) {
-        let problem = format!("has {} values for {} columns (all finite)", v.len(), c.count);
-        return Err(Error::input(path, &key, problem, "give one number per header column"));
+    let v = super::motion_table::row_values(path, &key, text, c.count)?;
+    if v.iter().any(|x| !x.is_finite()) {
+        return Err(Error::input(
+            path,
+            &key,
+            "has a value that is not finite",
+            "give finite numbers",
+        ));
     }
     let a = v[c.abscissa.0];
     if a <= 0.0 {
